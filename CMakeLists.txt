@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(fdem VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FDEM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(FDEM_NATIVE "Compile for this CPU (-march=native)" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+
+file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS src/fdem/*.cpp)
+add_library(fdem_lib STATIC ${FDEM_SOURCES})
+target_include_directories(fdem_lib PUBLIC src ${GMSH_INCLUDE_DIR})
+target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json ${GMSH_LIBRARY})
+target_compile_options(fdem_lib PUBLIC -Wall -Wextra $<$<CONFIG:Release>:-O3>)
+if(FDEM_NATIVE)
+  target_compile_options(fdem_lib PUBLIC -march=native)
+endif()
+
+add_executable(fdem apps/fdem/main.cpp)
+target_link_libraries(fdem PRIVATE fdem_lib CLI11::CLI11)
+
+if(FDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,36 @@
+# Entry points for a fresh Debian 12 machine (run as root, or with sudo).
+#   make run    install missing packages, build, run the default case
+#   make test   install missing packages, build, run every test through ctest
+#   make bench  build and run the benchmarks
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CASE ?= cases/examples/intact_plate.toml
+DEB_PACKAGES = build-essential cmake libgmsh-dev libtomlplusplus-dev libcli11-dev \
+  nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev
+
+.PHONY: deps build run test bench clean
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/fdem run $(CASE) -o out/default
+	@echo "results: out/default (sensors.csv, energy.csv, summary.json)"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@for b in $(BUILD)/bench/bench_*; do $$b; done
+
+clean:
+	rm -rf $(BUILD)

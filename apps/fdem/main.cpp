@@ -1,0 +1,93 @@
+// fdem: the command-line front end (SPEC 3.1).
+//
+// Sample runs:
+//   fdem run cases/examples/intact_plate.toml
+//   fdem run cases/examples/intact_plate.toml -o out/x --set time.duration=1e-5 --threads 2
+//   fdem mesh cases/examples/intact_plate.toml -o plate.vtu
+//   fdem --version
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/case.hpp"
+#include "fdem/io/vtu_writer.hpp"
+#include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/solver/run_case.hpp"
+
+namespace {
+
+int mesh_command(const std::string& case_path, const std::vector<std::string>& overrides,
+                 const std::string& output) {
+  const fdem::Case c = fdem::read_case(case_path, overrides, nullptr);
+  const fdem::Mesh mesh = fdem::build_mesh(c);
+  const fdem::MeshStats s = fdem::mesh_stats(mesh);
+  std::printf("nodes          %zu\nelements       %zu\nmin altitude   %.6g m\n", s.nodes,
+              s.elements, s.min_altitude);
+  std::printf("quality        min %.4f, mean %.4f (1 = equilateral)\n", s.min_quality,
+              s.mean_quality);
+  std::printf("area           %.6g m^2\nboundaries    ", s.area);
+  for (const auto& [name, b] : mesh.boundaries) std::printf(" %s(%zu)", name.c_str(), b.edges.size());
+  std::printf("\nregions       ");
+  for (const auto& [name, e] : mesh.regions) std::printf(" %s(%zu)", name.c_str(), e.size());
+  std::printf("\n");
+  if (output.empty()) return fdem::exit_ok;
+  if (output.ends_with(".msh"))
+    fdem::write_msh(mesh, output);
+  else if (output.ends_with(".vtu"))
+    fdem::write_vtu(output, mesh, nullptr, {}, {});
+  else
+    throw fdem::InputError("-o '" + output + "': the mesh file must end in .vtu or .msh");
+  std::printf("wrote %s\n", output.c_str());
+  return fdem::exit_ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fdem: combined finite-discrete element simulation of cracked solids"};
+  app.set_version_flag("--version", std::string("fdem ") + FDEM_VERSION);
+  app.require_subcommand(1);
+
+  std::string case_path, output;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "run a case and write its output folder");
+  run->add_option("case", case_path, "case file (TOML)")->required();
+  run->add_option("-o,--output", output, "output folder (default: out/<case name>)");
+  run->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--quiet", quiet, "no progress line");
+
+  CLI::App* mesh = app.add_subcommand("mesh", "build the mesh of a case, print its statistics");
+  mesh->add_option("case", case_path, "case file (TOML)")->required();
+  mesh->add_option("-o,--output", output, "write the mesh: MESH.vtu or MESH.msh");
+  mesh->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? fdem::exit_ok : fdem::exit_bad_input;
+  }
+
+  try {
+    if (*mesh) return mesh_command(case_path, overrides, output);
+    fdem::RunOptions options;
+    const fdem::Case c = fdem::read_case(case_path, overrides, &options.resolved_toml);
+    options.output_dir = output.empty() ? "out/" + c.name : output;
+    options.threads = threads;
+    options.quiet = quiet;
+    return fdem::run_case(c, options);
+  } catch (const fdem::InputError& e) {
+    std::fprintf(stderr, "fdem: %s\n", e.what());
+    return fdem::exit_bad_input;
+  } catch (const fdem::OutputError& e) {
+    std::fprintf(stderr, "fdem: %s\n", e.what());
+    return fdem::exit_io;
+  }
+}

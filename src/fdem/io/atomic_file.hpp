@@ -1,0 +1,12 @@
+#pragma once
+/// \file Whole-file writes that never leave a half-written file.
+#include <string>
+
+namespace fdem {
+
+/// Writes `content` to `path` through a temporary file in the same folder,
+/// fsync and rename: a reader sees the old file or the new one, never a
+/// mixture. Throws OutputError naming the file.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace fdem

@@ -1,0 +1,115 @@
+#pragma once
+/// \file The case: everything a run needs, as read from the TOML case file
+/// (SPEC 3.2). Field names are the case-file keys; docs/case-file.md lists
+/// each with its unit and default.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fdem {
+
+/// `[geometry]`: a rectangular plate meshed by Gmsh, or an imported mesh.
+struct GeometrySpec {
+  double width = 25e-3;       ///< plate width along x [m]
+  double height = 50e-3;      ///< plate height along y [m]
+  double mesh_size = 0.48e-3; ///< Gmsh target element size [m]
+  std::string mesh;           ///< path of a Gmsh .msh file; empty = plate
+};
+
+/// `[material]`: the bulk material.
+struct MaterialSpec {
+  std::string law = "munjiza";  ///< "munjiza" (finite strain) or "linear"
+  std::string plane = "stress"; ///< "stress" or "strain"
+  double density = 2600.0;      ///< rho [kg/m^3]
+  double youngs_modulus = 10e9; ///< E [Pa]
+  double poisson_ratio = 0.25;  ///< nu [-], -1 < nu < 0.5
+  double viscous_damping = 0.0; ///< eta of the eta D stress term [Pa s]
+  double mass_damping = 0.0;    ///< alpha of C = alpha M [1/s]
+};
+
+/// `[[excitation]]`: a prescribed velocity on a boundary (paper eqs. 5-9).
+struct ExcitationSpec {
+  std::string boundary = "bottom";  ///< boundary name
+  std::string type = "velocity";    ///< only "velocity" is defined
+  std::string component = "y";      ///< "x" or "y"
+  std::string waveform = "cosine";  ///< cosine | sine | burst | ramp
+  double frequency = 100e3;         ///< f [Hz]
+  /// Exactly one of the three amplitudes is given in the file.
+  std::optional<double> strain;                  ///< eps [-]: A_d = L eps (eq. 6)
+  std::optional<double> displacement_amplitude;  ///< A_d [m]: A_v = 2 pi f A_d (eq. 8)
+  std::optional<double> velocity_amplitude;      ///< A_v [m/s]
+  int cycles = 5;            ///< burst: number of cycles under the Hann window
+  double ramp_time = 0.0;    ///< ramp: rise time [s]; 0 = one period 1/f
+};
+
+/// `[[boundary_conditions]]`: fixed, roller or traction on a boundary.
+struct BoundaryConditionSpec {
+  std::string boundary;          ///< boundary name
+  std::string type;              ///< "fixed" | "roller" | "traction"
+  std::string component = "y";   ///< roller: the constrained component
+  std::array<double, 2> traction = {0.0, 0.0};  ///< traction [Pa] (force per length)
+  double ramp_time = 0.0;        ///< traction rises linearly over this time [s]
+};
+
+/// `[[initial_velocity]]`: a velocity given at t = 0 to a region or a box.
+struct InitialVelocitySpec {
+  std::string region = "all";    ///< region name, or "all"
+  std::optional<std::array<double, 4>> box;  ///< [xmin, ymin, xmax, ymax] [m]
+  std::array<double, 2> velocity = {0.0, 0.0};  ///< [m/s]
+};
+
+/// `[time]`.
+struct TimeSpec {
+  double duration = 0.0;        ///< simulated time [s], > 0
+  std::optional<double> dt;     ///< fixed step [s]; empty = "auto"
+  double safety = 0.5;          ///< auto dt = safety * stable dt
+  bool allow_unstable = false;  ///< accept a fixed dt above the stable estimate
+};
+
+/// `[[sensors]]`: a point probe, interpolated barycentrically.
+struct SensorSpec {
+  std::string name;
+  std::array<double, 2> position = {0.0, 0.0};  ///< reference position [m]
+  int every = 50;  ///< steps between samples
+};
+
+/// `[output]`.
+struct OutputSpec {
+  int fields_every = 0;   ///< steps between VTU snapshots, 0 = none
+  int energy_every = 50;  ///< steps between energy.csv rows
+};
+
+/// `[body_force]`.
+struct BodyForceSpec {
+  std::array<double, 2> gravity = {0.0, 0.0};  ///< [m/s^2]
+};
+
+/// A whole case file.
+struct Case {
+  std::string name = "case";
+  std::string source;           ///< path of the case file (for messages)
+  std::string base_dir;         ///< folder of the case file (relative paths)
+  GeometrySpec geometry;
+  MaterialSpec material;
+  std::vector<ExcitationSpec> excitation;
+  std::vector<BoundaryConditionSpec> boundary_conditions;
+  std::vector<InitialVelocitySpec> initial_velocity;
+  BodyForceSpec body_force;
+  TimeSpec time;
+  std::vector<SensorSpec> sensors;
+  OutputSpec output;
+};
+
+/// Reads a case file, applies `--set key.path=value` overrides in order, and
+/// checks every key and value. Returns the case and writes the resolved TOML
+/// (every key, defaults filled) into `resolved`. Throws InputError naming the
+/// file and the key; an unknown key names the nearest valid one.
+Case read_case(const std::string& path, const std::vector<std::string>& overrides,
+               std::string* resolved);
+
+/// As read_case, from TOML text; `source` names it in messages.
+Case parse_case(const std::string& text, const std::string& source,
+                const std::vector<std::string>& overrides, std::string* resolved);
+
+}  // namespace fdem

@@ -1,0 +1,303 @@
+/// \file read_case and parse_case (case.hpp): the case-file schema, as the
+/// sequence of TomlReader reads, and the checks of its values.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/case.hpp"
+#include "fdem/io/toml_overrides.hpp"
+#include "fdem/io/toml_reader.hpp"
+#include "fdem/io/toml_writer.hpp"
+
+namespace fdem {
+namespace {
+
+// ---- reading: types and defaults ------------------------------------------
+
+GeometrySpec read_geometry(TomlReader r) {
+  GeometrySpec g;
+  g.width = r.number("width", g.width);
+  g.height = r.number("height", g.height);
+  g.mesh_size = r.number("mesh_size", g.mesh_size);
+  g.mesh = r.string("mesh", g.mesh);
+  return g;
+}
+
+MaterialSpec read_material(TomlReader r) {
+  MaterialSpec m;
+  m.law = r.string("law", m.law);
+  m.plane = r.string("plane", m.plane);
+  m.density = r.number("density", m.density);
+  m.youngs_modulus = r.number("youngs_modulus", m.youngs_modulus);
+  m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio);
+  m.viscous_damping = r.number("viscous_damping", m.viscous_damping);
+  m.mass_damping = r.number("mass_damping", m.mass_damping);
+  return m;
+}
+
+ExcitationSpec read_excitation(TomlReader r) {
+  ExcitationSpec e;
+  e.boundary = r.string("boundary", e.boundary);
+  e.type = r.string("type", e.type);
+  e.component = r.string("component", e.component);
+  e.waveform = r.string("waveform", e.waveform);
+  e.frequency = r.number("frequency", e.frequency);
+  e.strain = r.optional_number("strain");
+  e.displacement_amplitude = r.optional_number("displacement_amplitude");
+  e.velocity_amplitude = r.optional_number("velocity_amplitude");
+  e.cycles = r.integer("cycles", e.cycles);
+  e.ramp_time = r.number("ramp_time", e.ramp_time);
+  return e;
+}
+
+BoundaryConditionSpec read_boundary_condition(TomlReader r) {
+  BoundaryConditionSpec b;
+  b.boundary = r.required_string("boundary");
+  b.type = r.required_string("type");
+  b.component = r.string("component", b.component);
+  b.traction = r.numbers("traction", b.traction);
+  b.ramp_time = r.number("ramp_time", b.ramp_time);
+  return b;
+}
+
+InitialVelocitySpec read_initial_velocity(TomlReader r) {
+  InitialVelocitySpec v;
+  v.region = r.string("region", v.region);
+  v.box = r.optional_numbers<4>("box");
+  v.velocity = r.numbers("velocity", v.velocity);
+  return v;
+}
+
+TimeSpec read_time(TomlReader r) {
+  TimeSpec t;
+  t.duration = r.required_number("duration");
+  t.dt = r.number_or_word("dt", "auto");
+  t.safety = r.number("safety", t.safety);
+  t.allow_unstable = r.boolean("allow_unstable", t.allow_unstable);
+  return t;
+}
+
+SensorSpec read_sensor(TomlReader r) {
+  SensorSpec s;
+  s.name = r.required_string("name");
+  s.position = r.numbers("position", s.position);
+  s.every = r.integer("every", s.every);
+  return s;
+}
+
+OutputSpec read_output(TomlReader r) {
+  OutputSpec o;
+  o.fields_every = r.integer("fields_every", o.fields_every);
+  o.energy_every = r.integer("energy_every", o.energy_every);
+  return o;
+}
+
+BodyForceSpec read_body_force(TomlReader r) {
+  BodyForceSpec b;
+  b.gravity = r.numbers("gravity", b.gravity);
+  return b;
+}
+
+template <typename Spec>
+std::vector<Spec> read_each(std::vector<TomlReader> readers, Spec (*read)(TomlReader)) {
+  std::vector<Spec> specs;
+  for (TomlReader& r : readers) specs.push_back(read(std::move(r)));
+  return specs;
+}
+
+Case read_tables(TomlReader& r, const std::string& default_name) {
+  Case c;
+  c.name = r.string("name", default_name);
+  c.geometry = read_geometry(r.table("geometry"));
+  c.material = read_material(r.table("material"));
+  c.excitation = read_each(r.tables("excitation"), read_excitation);
+  c.boundary_conditions = read_each(r.tables("boundary_conditions"), read_boundary_condition);
+  c.initial_velocity = read_each(r.tables("initial_velocity"), read_initial_velocity);
+  c.body_force = read_body_force(r.table("body_force"));
+  c.time = read_time(r.table("time"));
+  c.sensors = read_each(r.tables("sensors"), read_sensor);
+  c.output = read_output(r.table("output"));
+  return c;
+}
+
+// ---- checking: values ------------------------------------------------------
+
+/// Throws InputError "SOURCE: KEY: what" for values out of their range.
+class Checker {
+ public:
+  explicit Checker(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source_ + ": " + key + ": " + what);
+  }
+  void require(bool ok, const std::string& key, const std::string& what) const {
+    if (!ok) fail(key, what);
+  }
+  void positive(const std::string& key, double value) const {
+    require(value > 0, key, "must be > 0, got " + format_toml_number(value));
+  }
+  void non_negative(const std::string& key, double value) const {
+    require(value >= 0, key, "must be >= 0, got " + format_toml_number(value));
+  }
+  void at_least(const std::string& key, int value, int least) const {
+    require(value >= least, key,
+            "must be >= " + std::to_string(least) + ", got " + std::to_string(value));
+  }
+  void one_of(const std::string& key, const std::string& value,
+              std::initializer_list<const char*> choices) const {
+    if (std::find(choices.begin(), choices.end(), value) != choices.end()) return;
+    std::string valid;
+    for (const char* choice : choices) valid += (valid.empty() ? "\"" : ", \"") + std::string(choice) + "\"";
+    fail(key, "unknown value \"" + value + "\" (valid: " + valid + ")");
+  }
+
+ private:
+  const std::string& source_;
+};
+
+bool is_name(const std::string& name, std::string_view extra) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [&](unsigned char ch) {
+    return std::isalnum(ch) || extra.find(static_cast<char>(ch)) != std::string_view::npos;
+  });
+}
+
+/// "array.i.", the prefix of the keys of element i of an array of tables.
+std::string index_path(const char* array, std::size_t i) {
+  return std::string(array) + "." + std::to_string(i) + ".";
+}
+
+void check_excitation(const ExcitationSpec& e, const std::string& p, const Checker& k) {
+  k.require(!e.boundary.empty(), p + "boundary", "must not be empty");
+  k.one_of(p + "type", e.type, {"velocity"});
+  k.one_of(p + "component", e.component, {"x", "y"});
+  k.one_of(p + "waveform", e.waveform, {"cosine", "sine", "burst", "ramp"});
+  k.positive(p + "frequency", e.frequency);
+  const std::pair<const char*, std::optional<double>> amplitudes[] = {
+      {"strain", e.strain},
+      {"displacement_amplitude", e.displacement_amplitude},
+      {"velocity_amplitude", e.velocity_amplitude}};
+  std::vector<std::string> given;
+  for (const auto& [key, amplitude] : amplitudes) {
+    if (!amplitude) continue;
+    k.positive(p + key, *amplitude);
+    given.push_back(p + key);
+  }
+  if (given.size() != 1) {
+    const std::string one_of = "give exactly one of " + p + "strain, " + p +
+                               "displacement_amplitude, " + p + "velocity_amplitude";
+    k.require(!given.empty(), p.substr(0, p.size() - 1), "no amplitude: " + one_of);
+    k.fail(given[0], "conflicts with " + given[1] + ": " + one_of);
+  }
+  k.at_least(p + "cycles", e.cycles, 1);
+  k.non_negative(p + "ramp_time", e.ramp_time);
+}
+
+void check(const Case& c, const Checker& k) {
+  k.require(is_name(c.name, "_-.") && c.name[0] != '.', "name",
+            "\"" + c.name +
+                "\" is not a safe folder name (letters, digits, '_', '-' and '.', not first; "
+                "the default name is the case file's name without .toml)");
+
+  k.positive("geometry.width", c.geometry.width);
+  k.positive("geometry.height", c.geometry.height);
+  k.positive("geometry.mesh_size", c.geometry.mesh_size);
+
+  const MaterialSpec& m = c.material;
+  k.one_of("material.law", m.law, {"munjiza", "linear"});
+  k.one_of("material.plane", m.plane, {"stress", "strain"});
+  k.positive("material.density", m.density);
+  k.positive("material.youngs_modulus", m.youngs_modulus);
+  k.require(m.poisson_ratio > -1 && m.poisson_ratio < 0.5, "material.poisson_ratio",
+            "must be > -1 and < 0.5, got " + format_toml_number(m.poisson_ratio));
+  k.non_negative("material.viscous_damping", m.viscous_damping);
+  k.non_negative("material.mass_damping", m.mass_damping);
+
+  for (std::size_t i = 0; i < c.excitation.size(); ++i)
+    check_excitation(c.excitation[i], index_path("excitation", i), k);
+
+  for (std::size_t i = 0; i < c.boundary_conditions.size(); ++i) {
+    const BoundaryConditionSpec& b = c.boundary_conditions[i];
+    const std::string p = index_path("boundary_conditions", i);
+    k.require(!b.boundary.empty(), p + "boundary", "must not be empty");
+    k.one_of(p + "type", b.type, {"fixed", "roller", "traction"});
+    k.one_of(p + "component", b.component, {"x", "y"});
+    k.non_negative(p + "ramp_time", b.ramp_time);
+  }
+
+  for (std::size_t i = 0; i < c.initial_velocity.size(); ++i) {
+    const InitialVelocitySpec& v = c.initial_velocity[i];
+    const std::string p = index_path("initial_velocity", i);
+    k.require(!v.region.empty(), p + "region", "must not be empty");
+    if (const auto& box = v.box)
+      k.require((*box)[0] < (*box)[2] && (*box)[1] < (*box)[3], p + "box",
+                "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+  }
+
+  k.positive("time.duration", c.time.duration);
+  if (c.time.dt)
+    k.require(*c.time.dt > 0, "time.dt",
+              "must be > 0 or \"auto\", got " + format_toml_number(*c.time.dt));
+  k.require(c.time.safety > 0 && c.time.safety <= 1, "time.safety",
+            "must be > 0 and <= 1, got " + format_toml_number(c.time.safety));
+
+  std::set<std::string> sensor_names;
+  for (std::size_t i = 0; i < c.sensors.size(); ++i) {
+    const SensorSpec& s = c.sensors[i];
+    const std::string p = index_path("sensors", i);
+    k.require(is_name(s.name, "_-"), p + "name",
+              "\"" + s.name + "\" must be letters, digits, '_' and '-' (it prefixes CSV columns)");
+    k.require(sensor_names.insert(s.name).second, p + "name",
+              "\"" + s.name + "\" is the name of an earlier sensor");
+    k.at_least(p + "every", s.every, 1);
+  }
+
+  k.at_least("output.fields_every", c.output.fields_every, 0);
+  k.at_least("output.energy_every", c.output.energy_every, 1);
+}
+
+toml::table parse_toml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    const toml::source_position& at = error.source().begin;
+    throw InputError(source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                     ": " + std::string(error.description()));
+  }
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& source,
+                const std::vector<std::string>& overrides, std::string* resolved) {
+  toml::table doc = parse_toml(text, source);
+  for (const std::string& assignment : overrides) apply_override(doc, assignment);
+
+  const std::filesystem::path file(source);
+  const std::string stem = file.stem().string();
+  toml::table out;
+  TomlReader reader(doc, out, source);
+  Case c = read_tables(reader, stem.empty() ? Case{}.name : stem);
+  reader.finish();
+  check(c, Checker(source));
+
+  c.source = source;
+  c.base_dir = file.has_parent_path() ? file.parent_path().string() : ".";
+  if (resolved)
+    *resolved = "# " + source + " as run by fdem: every key, defaults filled\n" + write_toml(out);
+  return c;
+}
+
+Case read_case(const std::string& path, const std::vector<std::string>& overrides,
+               std::string* resolved) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path + ": cannot open the case file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_case(text.str(), path, overrides, resolved);
+}
+
+}  // namespace fdem

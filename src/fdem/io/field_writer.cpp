@@ -1,0 +1,30 @@
+#include "fdem/io/field_writer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+FieldWriter::FieldWriter(const std::string& output_dir, int every)
+    : dir_(output_dir), every_(std::size_t(every)), series_(output_dir + "/fields.pvd") {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_ + "/fields", ec);
+  if (ec) throw OutputError("cannot create '" + dir_ + "/fields': " + ec.message());
+}
+
+void FieldWriter::observe(const Simulation& sim) {
+  if (sim.step_index() % every_ != 0) return;
+  char name[64];
+  std::snprintf(name, sizeof name, "fields/fields_%09zu.vtu", sim.step_index());
+  sim.synchronised_velocity(velocity_);
+  sim.stresses(stress_);
+  write_vtu(dir_ + "/" + name, sim.mesh(), &sim.displacement(),
+            {{"displacement", 2, &sim.displacement()}, {"velocity", 2, &velocity_}},
+            {{"stress", 3, &stress_}});
+  series_.add(sim.time(), name);
+  ++count_;
+}
+
+}  // namespace fdem

@@ -1,0 +1,30 @@
+#pragma once
+/// \file VTU snapshots of the fields and the fields.pvd series (SPEC 3.3).
+#include <string>
+#include <vector>
+
+#include "fdem/io/vtu_writer.hpp"
+#include "fdem/solver/simulation.hpp"
+
+namespace fdem {
+
+/// Every `output.fields_every` steps writes `fields/fields_<step>.vtu` with
+/// point fields displacement [m] and velocity [m/s], and the cell field
+/// stress (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
+class FieldWriter : public StepObserver {
+ public:
+  /// `output_dir` must exist; the `fields` folder is created.
+  FieldWriter(const std::string& output_dir, int every);
+  void observe(const Simulation& sim) override;
+  /// Number of snapshots written.
+  std::size_t count() const { return count_; }
+
+ private:
+  std::string dir_;
+  std::size_t every_;
+  PvdSeries series_;
+  std::size_t count_ = 0;
+  std::vector<double> velocity_, stress_;
+};
+
+}  // namespace fdem

@@ -1,0 +1,108 @@
+#pragma once
+/// \file The two stress laws of the CST element, written for one element's
+/// kinematics so that the force kernel can inline them (SPEC 1.2).
+#include <cmath>
+
+#include "fdem/material/elastic_constants.hpp"
+
+namespace fdem {
+
+/// Kinematics of one element. H = [u1 - u0, u2 - u0] F0^{-1} is the
+/// displacement gradient, formed from displacements so no digits cancel at
+/// strains of 1e-8 (SPEC 1.2 precision note); Hd = [v1 - v0, v2 - v0] F0^{-1}
+/// is its rate dF/dt.
+struct Kinematics {
+  double h00, h01, h10, h11;  ///< H, row-major
+  double d00, d01, d10, d11;  ///< dF/dt, row-major [1/s]
+};
+
+/// Symmetric 2D Cauchy stress [Pa].
+struct Stress2 {
+  double xx, yy, xy;
+};
+
+/// t - log(1 + t), accurate for small |t|: the direct difference would lose
+/// every digit at t = 1e-8, so a Taylor series is used below |t| < 1e-3
+/// (truncation error t^6/6 < 2e-19 relative to t^2/2).
+inline double t_minus_log1p(double t) {
+  if (std::abs(t) < 1e-3) return t * t * (0.5 - t * (1.0 / 3 - t * (0.25 - t * 0.2)));
+  return t - std::log1p(t);
+}
+
+/// Munjiza / HOSS finite-strain law (SPEC 1.2):
+///   T = (2 mu / J) E~ + (lambda_f / 2)(J - 1/J) I + eta D,
+///   E~ = (F F^T - I)/2 = (H + H^T + H H^T)/2,  J = 1 + t,  t = tr H + det H.
+/// Nodal forces use the current edge normals.
+struct MunjizaLaw {
+  static constexpr bool current_normals = true;
+
+  /// J = det F [-].
+  static double jacobian(const Kinematics& k) {
+    return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
+  }
+
+  /// Cauchy stress, and D = sym(dF/dt F^{-1}) for the viscous term.
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd_out) {
+    const double t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
+    const double inv_j = 1.0 / (1.0 + t);
+    const double exx = k.h00 + 0.5 * (k.h00 * k.h00 + k.h01 * k.h01);
+    const double eyy = k.h11 + 0.5 * (k.h10 * k.h10 + k.h11 * k.h11);
+    const double exy = 0.5 * (k.h01 + k.h10) + 0.5 * (k.h00 * k.h10 + k.h01 * k.h11);
+    // (J - 1/J) = (J^2 - 1)/J with J^2 - 1 = t (2 + t): no cancellation.
+    const double vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
+    const double two_mu_j = 2.0 * c.mu * inv_j;
+    // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
+    const double f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
+    const double f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
+    const double lxx = k.d00 * f00 + k.d01 * f10;
+    const double lyy = k.d10 * f01 + k.d11 * f11;
+    const double lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
+    if (dd_out) *dd_out = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;  // D:D [1/s^2]
+    return {two_mu_j * exx + vol + c.eta * lxx, two_mu_j * eyy + vol + c.eta * lyy,
+            two_mu_j * exy + c.eta * lxy};
+  }
+
+  /// Strain energy per reference area [J/m^2] of the hyperelastic potential
+  /// whose Kirchhoff stress is J T (without eta D):
+  ///   W = mu/2 (tr C - 2) - mu ln J + lambda_f/4 (J^2 - 1) - lambda_f/2 ln J,
+  /// which gives J T = mu (b - I) + lambda_f/2 (J^2 - 1) I (derivation in
+  /// docs/physics.md). Written with H and t so that no digits cancel:
+  ///   W = mu (g - det H) + mu/2 |H|^2 + lambda_f/2 g + lambda_f/4 t^2,
+  ///   g = t - ln(1 + t).
+  static double energy_density(const Kinematics& k, const ElasticConstants& c) {
+    const double det_h = k.h00 * k.h11 - k.h01 * k.h10;
+    const double t = (k.h00 + k.h11) + det_h;
+    const double g = t_minus_log1p(t);
+    const double h2 = k.h00 * k.h00 + k.h01 * k.h01 + k.h10 * k.h10 + k.h11 * k.h11;
+    return c.mu * (g - det_h) + 0.5 * c.mu * h2 + 0.5 * c.lambda * g + 0.25 * c.lambda * t * t;
+  }
+};
+
+/// Linear small-strain law (SPEC 1.2 option): T = 2 mu eps + lambda_f tr(eps) I
+/// + eta D with eps = sym(H) and D = sym(dF/dt). Forces use the reference
+/// normals, so the model is exactly linear.
+struct LinearLaw {
+  static constexpr bool current_normals = false;
+
+  static double jacobian(const Kinematics& k) {
+    return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
+  }
+
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd_out) {
+    const double exy = 0.5 * (k.h01 + k.h10);
+    const double vol = c.lambda * (k.h00 + k.h11);
+    const double dxy = 0.5 * (k.d01 + k.d10);
+    if (dd_out) *dd_out = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
+    return {2.0 * c.mu * k.h00 + vol + c.eta * k.d00, 2.0 * c.mu * k.h11 + vol + c.eta * k.d11,
+            2.0 * c.mu * exy + c.eta * dxy};
+  }
+
+  /// W = mu eps:eps + lambda_f/2 (tr eps)^2 [J/m^2].
+  static double energy_density(const Kinematics& k, const ElasticConstants& c) {
+    const double exy = 0.5 * (k.h01 + k.h10);
+    const double tr = k.h00 + k.h11;
+    return c.mu * (k.h00 * k.h00 + k.h11 * k.h11 + 2.0 * exy * exy) + 0.5 * c.lambda * tr * tr;
+  }
+};
+
+}  // namespace fdem

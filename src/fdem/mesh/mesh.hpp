@@ -1,0 +1,56 @@
+#pragma once
+/// \file The triangle mesh: reference nodes, CST connectivity, named
+/// boundaries and regions.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fdem {
+
+/// A named set of boundary edges (a Gmsh physical curve, or a plate side).
+struct Boundary {
+  std::vector<std::array<int32_t, 2>> edges;  ///< node index pairs
+  std::vector<int32_t> nodes;                 ///< sorted, unique node indices
+};
+
+/// A 2D mesh of three-node triangles in the reference configuration.
+/// Invariants after `check_and_orient`: every triangle is counter-clockwise
+/// with positive area, and every node belongs to at least one triangle.
+struct Mesh {
+  std::vector<double> x;  ///< reference x of each node [m]
+  std::vector<double> y;  ///< reference y of each node [m]
+  std::vector<std::array<int32_t, 3>> triangles;  ///< node indices, CCW
+  std::vector<int64_t> triangle_ids;  ///< source id of each triangle (Gmsh tag)
+  std::map<std::string, Boundary> boundaries;  ///< by name (bottom, top, ...)
+  std::map<std::string, std::vector<int32_t>> regions;  ///< element indices
+
+  std::size_t node_count() const { return x.size(); }
+  std::size_t element_count() const { return triangles.size(); }
+};
+
+/// Statistics that `fdem mesh` prints and `summary.json` reports.
+struct MeshStats {
+  std::size_t nodes = 0;
+  std::size_t elements = 0;
+  double min_altitude = 0;   ///< smallest triangle altitude [m]
+  double min_quality = 0;    ///< min over triangles of 4 sqrt(3) A / sum(l^2), 1 = equilateral
+  double mean_quality = 0;   ///< mean of the same measure
+  double area = 0;           ///< total reference area [m^2]
+  double min_x = 0, max_x = 0, min_y = 0, max_y = 0;  ///< bounding box [m]
+};
+
+/// Orients every triangle counter-clockwise (swapping two nodes where the
+/// area is negative) and rejects a degenerate triangle, one whose area is
+/// below 1e-12 of its squared longest edge, naming its id in `source`.
+/// Throws InputError.
+void check_and_orient(Mesh& mesh, const std::string& source);
+
+/// Computes the statistics of an oriented mesh.
+MeshStats mesh_stats(const Mesh& mesh);
+
+/// Smallest altitude of triangle `e` [m]: 2 A / longest edge.
+double min_altitude(const Mesh& mesh, std::size_t e);
+
+}  // namespace fdem

@@ -1,0 +1,19 @@
+#include "fdem/probe/energy_recorder.hpp"
+
+#include <algorithm>
+
+namespace fdem {
+
+EnergyRecorder::EnergyRecorder(const std::string& path)
+    : csv_(path, {"t", "kinetic", "strain", "contact", "damping_dissipated", "friction_dissipated",
+                  "external_work"}) {}
+
+void EnergyRecorder::observe(const Simulation& sim) {
+  if (!sim.energy_step()) return;
+  last_ = sim.energy();
+  max_error_ = std::max(max_error_, last_.balance_error());
+  csv_.row({sim.time(), last_.kinetic, last_.strain, 0.0, last_.damping_dissipated, 0.0,
+            last_.external_work});
+}
+
+}  // namespace fdem

@@ -1,0 +1,30 @@
+#pragma once
+/// \file energy.csv: the energy balance over time (SPEC 3.3).
+#include <string>
+
+#include "fdem/io/csv_writer.hpp"
+#include "fdem/solver/simulation.hpp"
+
+namespace fdem {
+
+/// Writes `t,kinetic,strain,contact,damping_dissipated,friction_dissipated,
+/// external_work` [J/m] every `output.energy_every` steps, and tracks the
+/// largest balance error. contact and friction_dissipated stay 0 until the
+/// mesh has contact surfaces.
+class EnergyRecorder : public StepObserver {
+ public:
+  explicit EnergyRecorder(const std::string& path);
+  void observe(const Simulation& sim) override;
+  void flush() { csv_.flush(); }
+  /// The last row's balance.
+  const EnergyBalance& last() const { return last_; }
+  /// Largest balance error over the rows so far.
+  double max_balance_error() const { return max_error_; }
+
+ private:
+  CsvWriter csv_;
+  EnergyBalance last_;
+  double max_error_ = 0;
+};
+
+}  // namespace fdem

@@ -1,0 +1,35 @@
+#pragma once
+/// \file Point sensors, interpolated barycentrically in the element that
+/// holds them in the reference configuration.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "fdem/io/case.hpp"
+#include "fdem/mesh/mesh.hpp"
+
+namespace fdem {
+
+/// A sensor bound to a material point: three nodes and their weights.
+struct SensorPoint {
+  std::string name;
+  std::array<int32_t, 3> nodes{};
+  std::array<double, 3> weights{};  ///< barycentric coordinates, sum 1
+  int every = 1;                    ///< steps between samples
+};
+
+/// Locates `spec` in `mesh`. A point outside every element (by more than
+/// 1e-9 of the element size) is an InputError naming `key`.
+SensorPoint locate_sensor(const Mesh& mesh, const SensorSpec& spec, const std::string& key);
+
+/// Barycentric interpolation of an interleaved (x, y) nodal field.
+inline std::array<double, 2> interpolate(const SensorPoint& s, const double* field) {
+  std::array<double, 2> r{0.0, 0.0};
+  for (int a = 0; a < 3; ++a) {
+    r[0] += s.weights[a] * field[2 * s.nodes[a]];
+    r[1] += s.weights[a] * field[2 * s.nodes[a] + 1];
+  }
+  return r;
+}
+
+}  // namespace fdem

@@ -1,0 +1,50 @@
+#include "fdem/probe/sensor_recorder.hpp"
+
+#include <cmath>
+
+namespace fdem {
+
+namespace {
+
+std::vector<SensorPoint> locate_all(const Simulation& sim) {
+  std::vector<SensorPoint> s;
+  const auto& specs = sim.config().sensors;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    s.push_back(locate_sensor(sim.mesh(), specs[i], "sensors." + std::to_string(i)));
+  return s;
+}
+
+std::vector<std::string> columns(const std::vector<SensorPoint>& sensors) {
+  std::vector<std::string> c{"t"};
+  for (const auto& s : sensors)
+    for (const char* q : {".ux", ".uy", ".vx", ".vy"}) c.push_back(s.name + q);
+  return c;
+}
+
+}  // namespace
+
+SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path)
+    : sensors_(locate_all(sim)), peak_vy_(sensors_.size(), 0.0), csv_(path, columns(sensors_)) {
+  row_.reserve(1 + 4 * sensors_.size());
+}
+
+void SensorRecorder::observe(const Simulation& sim) {
+  const std::size_t n = sim.step_index();
+  bool due = false;
+  for (const auto& s : sensors_) due |= n % std::size_t(s.every) == 0;
+  if (!due) return;
+  row_.assign(1, sim.time());
+  const double* u = sim.displacement().data();
+  const double* vh = sim.velocity_half().data();
+  const double* vp = sim.velocity_previous().data();
+  for (std::size_t i = 0; i < sensors_.size(); ++i) {
+    const auto disp = interpolate(sensors_[i], u);
+    const auto a = interpolate(sensors_[i], vh), b = interpolate(sensors_[i], vp);
+    const double vx = 0.5 * (a[0] + b[0]), vy = 0.5 * (a[1] + b[1]);
+    row_.insert(row_.end(), {disp[0], disp[1], vx, vy});
+    peak_vy_[i] = std::max(peak_vy_[i], std::abs(vy));
+  }
+  csv_.row(row_);
+}
+
+}  // namespace fdem

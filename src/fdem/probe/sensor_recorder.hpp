@@ -1,0 +1,31 @@
+#pragma once
+/// \file sensors.csv: displacement and velocity at every sensor (SPEC 3.3).
+#include <string>
+#include <vector>
+
+#include "fdem/io/csv_writer.hpp"
+#include "fdem/probe/sensor.hpp"
+#include "fdem/solver/simulation.hpp"
+
+namespace fdem {
+
+/// Writes `t` then `S.ux,S.uy,S.vx,S.vy` for each sensor S. A row is
+/// written at every step where some sensor's `every` divides the step
+/// index, and it holds every sensor; velocities are synchronised to t^n.
+class SensorRecorder : public StepObserver {
+ public:
+  SensorRecorder(const Simulation& sim, const std::string& path);
+  void observe(const Simulation& sim) override;
+  void flush() { csv_.flush(); }
+  /// Largest |v_y| seen so far at sensor i [m/s].
+  double peak_vy(std::size_t i) const { return peak_vy_[i]; }
+  const std::vector<SensorPoint>& sensors() const { return sensors_; }
+
+ private:
+  std::vector<SensorPoint> sensors_;
+  std::vector<double> peak_vy_;
+  CsvWriter csv_;
+  std::vector<double> row_;
+};
+
+}  // namespace fdem

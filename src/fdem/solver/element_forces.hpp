@@ -1,0 +1,44 @@
+#pragma once
+/// \file The element-force kernel: internal forces of every CST element,
+/// assembled colour by colour (SPEC 1.2).
+#include <string>
+#include <vector>
+
+#include "fdem/material/elastic_constants.hpp"
+#include "fdem/solver/element_set.hpp"
+
+namespace fdem {
+
+/// The element law, chosen by the case key `material.law`.
+enum class LawKind { munjiza, linear };
+
+/// Parses "munjiza" or "linear" (already validated by the case reader).
+LawKind law_kind(const std::string& key);
+
+/// What one pass over the elements reports besides the forces.
+struct ElementPass {
+  double strain_energy = 0;  ///< sum of A0 W [J/m]; only when asked for
+  double damping_power = 0;  ///< sum of A eta D:D [W/m]; only when eta > 0
+  bool inverted = false;     ///< some element has J <= 0 or a NaN
+};
+
+/// Adds the internal force f_a += (1/2) T n_a of every element to `f`
+/// (2 values per node, interleaved x, y) from displacements `u` and
+/// velocities `v` (same layout). n_a is the length-weighted outward normal
+/// of the edge opposite node a, current for `munjiza`, reference for
+/// `linear`. Runs on the OpenMP threads; the result does not depend on
+/// their number. Allocates nothing.
+ElementPass add_element_forces(LawKind law, const ElementSet& elements,
+                               const ElasticConstants& constants, const double* u,
+                               const double* v, double* f, bool with_energy);
+
+/// Cauchy stress (xx, yy, xy) of every element, in mesh order, into `stress`
+/// (3 per element) [Pa].
+void element_stresses(LawKind law, const ElementSet& elements, const ElasticConstants& constants,
+                      const double* u, const double* v, std::vector<double>& stress);
+
+/// Index, in set order, of the first element with J <= 0 or a NaN; -1 if
+/// none. The slow path that names the element after a failed pass.
+long first_inverted_element(const ElementSet& elements, const double* u);
+
+}  // namespace fdem

@@ -1,0 +1,34 @@
+#pragma once
+/// \file Per-element data precomputed once: connectivity, the reference edge
+/// matrix F0 and its inverse, the reference area, in flat arrays, with the
+/// elements grouped by colour for a deterministic threaded assembly.
+#include <cstdint>
+#include <vector>
+
+#include "fdem/mesh/mesh.hpp"
+
+namespace fdem {
+
+/// Elements in colour order. No two elements of one colour share a node, so
+/// a colour's elements add their forces to the nodes in parallel without
+/// races, and every node receives its contributions in the same order
+/// whatever the thread count: results are bit-identical for 1 or N threads.
+struct ElementSet {
+  std::vector<int32_t> n0, n1, n2;  ///< node indices, CCW
+  /// Reference edge matrix F0 = [X1 - X0, X2 - X0] (column-wise) [m].
+  std::vector<double> e1x, e1y, e2x, e2y;
+  /// Its inverse F0^{-1}, row-major [1/m].
+  std::vector<double> g00, g01, g10, g11;
+  std::vector<double> area0;   ///< reference area A0 [m^2]
+  std::vector<int32_t> mesh_index;  ///< index of the element in Mesh::triangles
+  std::vector<std::size_t> colour_begin;  ///< colour c spans [colour_begin[c], colour_begin[c+1])
+
+  std::size_t size() const { return n0.size(); }
+  std::size_t colour_count() const { return colour_begin.size() - 1; }
+};
+
+/// Builds the element set of an oriented mesh (greedy node-sharing colouring;
+/// within a colour, elements keep mesh order).
+ElementSet make_element_set(const Mesh& mesh);
+
+}  // namespace fdem

@@ -1,0 +1,161 @@
+#include "fdem/solver/run_case.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/atomic_file.hpp"
+#include "fdem/io/field_writer.hpp"
+#include "fdem/io/progress.hpp"
+#include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/probe/energy_recorder.hpp"
+#include "fdem/probe/sensor_recorder.hpp"
+#include "fdem/solver/simulation.hpp"
+
+namespace fdem {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Everything a run has made, for summary.json; members fill in as the
+/// run gets further, so a summary written after an error holds what exists.
+struct RunState {
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<SensorRecorder> sensors;
+  std::unique_ptr<EnergyRecorder> energy;
+  std::unique_ptr<FieldWriter> fields;
+  MeshStats mesh;
+  bool meshed = false;
+  double wall_s = 0;
+};
+
+Json summary(const Case& c, const RunState& r, bool complete, const std::string& error) {
+  Json j;
+  j["version"] = FDEM_VERSION;
+  j["case"] = c.name;
+  j["complete"] = complete;
+  if (!error.empty()) j["error"] = error;
+  if (r.meshed) {
+    j["mesh"] = {{"nodes", r.mesh.nodes},
+                 {"elements", r.mesh.elements},
+                 {"contact_elements", 0},
+                 {"min_altitude", r.mesh.min_altitude},
+                 {"min_quality", r.mesh.min_quality}};
+  }
+  if (!r.sim) return j;
+  const Simulation& sim = *r.sim;
+  const std::size_t steps = sim.step_index();
+  j["time"] = {{"dt", sim.dt()},
+               {"dt_stable", sim.stable().dt},
+               {"steps", steps},
+               {"steps_planned", sim.total_steps()},
+               {"duration", double(steps) * sim.dt()}};
+  const PhaseTimes& p = sim.phases();
+  const double element_steps = double(steps) * double(sim.mesh().element_count());
+  j["performance"] = {
+      {"wall_s", r.wall_s},
+      {"threads", omp_get_max_threads()},
+      {"ns_per_element_step", element_steps > 0 ? 1e9 * p.total() / element_steps : 0.0},
+      {"phases_s",
+       {{"elements", p.elements},
+        {"contact_detection", p.contact_detection},
+        {"contact_forces", p.contact_forces},
+        {"integration", p.integration},
+        {"output", p.output}}}};
+  if (r.sensors) {
+    Json s = Json::object();
+    for (std::size_t i = 0; i < r.sensors->sensors().size(); ++i)
+      s[r.sensors->sensors()[i].name] = {{"vy", {{"peak", r.sensors->peak_vy(i)}}}};
+    j["sensors"] = s;
+  }
+  if (r.energy) {
+    const EnergyBalance& e = r.energy->last();
+    j["energy"] = {{"balance_error", e.balance_error()},
+                   {"balance_error_max", r.energy->max_balance_error()},
+                   {"kinetic", e.kinetic},
+                   {"strain", e.strain},
+                   {"damping_dissipated", e.damping_dissipated},
+                   {"external_work", e.external_work}};
+  }
+  if (r.fields) j["output"] = {{"fields_written", r.fields->count()}};
+  return j;
+}
+
+void write_summary(const std::string& dir, const Case& c, const RunState& r, bool complete,
+                   const std::string& error) {
+  write_file_atomic(dir + "/summary.json", summary(c, r, complete, error).dump(2) + "\n");
+}
+
+void simulate(const Case& c, const RunOptions& o, RunState& r) {
+  const auto start = std::chrono::steady_clock::now();
+  Mesh mesh = build_mesh(c);
+  r.mesh = mesh_stats(mesh);
+  r.meshed = true;
+  r.sim = std::make_unique<Simulation>(c, std::move(mesh));
+  Simulation& sim = *r.sim;
+  r.sensors = std::make_unique<SensorRecorder>(sim, o.output_dir + "/sensors.csv");
+  r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv");
+  sim.add_observer(r.sensors.get());
+  sim.add_observer(r.energy.get());
+  if (c.output.fields_every > 0) {
+    r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output.fields_every);
+    sim.add_observer(r.fields.get());
+  }
+  write_summary(o.output_dir, c, r, false, "");
+  Progress progress(sim.total_steps(), sim.dt(), !o.quiet);
+  try {
+    while (sim.step_index() < sim.total_steps()) {
+      sim.step();
+      progress.update(sim.step_index());
+    }
+  } catch (...) {
+    progress.finish();
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    throw;
+  }
+  progress.finish();
+  r.sensors->flush();
+  r.energy->flush();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int run_case(const Case& c, const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  RunState r;
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(o.output_dir, ec);
+    if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());
+    write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);
+    write_summary(o.output_dir, c, r, false, "");
+    simulate(c, o, r);
+    write_summary(o.output_dir, c, r, true, "");
+    return exit_ok;
+  } catch (const std::exception& e) {
+    const int status = dynamic_cast<const InputError*>(&e)         ? exit_bad_input
+                       : dynamic_cast<const InstabilityError*>(&e) ? exit_unstable
+                       : dynamic_cast<const OutputError*>(&e)      ? exit_io
+                                                                   : exit_internal;
+    std::fprintf(stderr, "fdem: %s\n", e.what());
+    // Flush what was recorded so the files end on whole rows, then mark
+    // the summary incomplete. Writing may itself fail (full disk): the
+    // first error is the one reported.
+    try {
+      if (r.sensors) r.sensors->flush();
+      if (r.energy) r.energy->flush();
+      write_summary(o.output_dir, c, r, false, e.what());
+    } catch (const std::exception&) {
+    }
+    return status;
+  }
+}
+
+}  // namespace fdem

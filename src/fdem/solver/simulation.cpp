@@ -1,0 +1,274 @@
+#include "fdem/solver/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+double EnergyBalance::balance_error() const {
+  const double stored = kinetic + strain + damping_dissipated;
+  const double input = external_work + reference;
+  return std::abs(input - stored) / std::max(std::abs(external_work) + std::abs(reference), 1e-300);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Loops shorter than this run on one thread (see element_forces.cpp).
+constexpr long kParallelMin = 4096;
+
+/// Adds the seconds since `start` to `phase` and restarts the clock.
+void lap(Clock::time_point& start, double& phase) {
+  const auto now = Clock::now();
+  phase += std::chrono::duration<double>(now - start).count();
+  start = now;
+}
+
+/// Lumped mass: each element adds rho A0 / 3 to each of its nodes (SPEC 1.2).
+std::vector<double> lumped_masses(const Mesh& mesh, double density) {
+  std::vector<double> m(mesh.node_count(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const double ax = mesh.x[t[1]] - mesh.x[t[0]], ay = mesh.y[t[1]] - mesh.y[t[0]];
+    const double bx = mesh.x[t[2]] - mesh.x[t[0]], by = mesh.y[t[2]] - mesh.y[t[0]];
+    const double third = density * 0.5 * (ax * by - bx * ay) / 3.0;
+    for (int32_t n : t) m[n] += third;
+  }
+  return m;
+}
+
+std::string format_seconds(double s) {
+  std::ostringstream o;
+  o.precision(4);
+  o << s << " s";
+  return o.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(const Case& c, Mesh mesh)
+    : case_(c),
+      mesh_(std::move(mesh)),
+      elements_(make_element_set(mesh_)),
+      constants_(elastic_constants(c.material)),
+      law_(law_kind(c.material.law)),
+      bcs_(c, mesh_),
+      stable_(stable_time_step(mesh_, constants_, c.material.mass_damping)),
+      mass_damping_(c.material.mass_damping),
+      gravity_(c.body_force.gravity) {
+  if (c.time.dt) {
+    dt_ = *c.time.dt;
+    if (dt_ > stable_.dt && !c.time.allow_unstable) {
+      std::ostringstream msg;
+      msg.precision(4);
+      msg << "time.dt = " << dt_ << " s is above the stable limit " << stable_.dt
+          << " s (element " << stable_.critical_id << ", altitude " << stable_.min_altitude
+          << " m); use time.dt <= " << stable_.dt
+          << ", time.dt = \"auto\", or time.allow_unstable = true";
+      throw InputError(msg.str());
+    }
+  } else {
+    dt_ = c.time.safety * stable_.dt;
+  }
+  // The last step starts before `duration`; 1e-9 absorbs round-off in
+  // duration / dt so that an exact multiple does not gain a step.
+  total_steps_ = std::size_t(std::ceil(c.time.duration / dt_ - 1e-9));
+
+  const std::size_t dofs = 2 * mesh_.node_count();
+  mass_ = lumped_masses(mesh_, constants_.density);
+  inv_mass_.resize(dofs);
+  for (std::size_t d = 0; d < dofs; ++d) inv_mass_[d] = 1.0 / mass_[d / 2];
+  u_.assign(dofs, 0.0);
+  v_.assign(dofs, 0.0);
+  v_prev_.assign(dofs, 0.0);
+  f_.assign(dofs, 0.0);
+  initial_velocities();
+}
+
+void Simulation::initial_velocities() {
+  std::vector<char> chosen(mesh_.node_count());
+  for (std::size_t i = 0; i < case_.initial_velocity.size(); ++i) {
+    const auto& iv = case_.initial_velocity[i];
+    std::fill(chosen.begin(), chosen.end(), 0);
+    if (iv.region == "all") {
+      std::fill(chosen.begin(), chosen.end(), 1);
+    } else {
+      const auto it = mesh_.regions.find(iv.region);
+      if (it == mesh_.regions.end()) {
+        std::string known = "all";
+        for (const auto& [name, elems] : mesh_.regions) known += ", " + name;
+        throw InputError("initial_velocity." + std::to_string(i) + ".region: unknown region '" +
+                         iv.region + "' (the mesh has: " + known + ")");
+      }
+      for (int32_t e : it->second)
+        for (int32_t n : mesh_.triangles[e]) chosen[n] = 1;
+    }
+    for (std::size_t n = 0; n < mesh_.node_count(); ++n) {
+      if (!chosen[n]) continue;
+      if (iv.box) {
+        const auto& b = *iv.box;
+        if (mesh_.x[n] < b[0] || mesh_.x[n] > b[2] || mesh_.y[n] < b[1] || mesh_.y[n] > b[3])
+          continue;
+      }
+      v_[2 * n] = iv.velocity[0];
+      v_[2 * n + 1] = iv.velocity[1];
+    }
+  }
+  // v^{-1/2}: the leapfrog's first half-step velocity.
+  bcs_.apply_velocities(-0.5 * dt_, v_.data());
+}
+
+void Simulation::set_velocity(const std::vector<double>& v) {
+  v_ = v;
+  bcs_.apply_velocities(-0.5 * dt_, v_.data());
+}
+
+void Simulation::step() {
+  auto clock = Clock::now();
+  const double t = time();
+
+  // 1. Internal forces f^n.
+  std::fill(f_.begin(), f_.end(), 0.0);
+  const bool with_energy = energy_step();
+  const ElementPass pass =
+      add_element_forces(law_, elements_, constants_, u_.data(), v_.data(), f_.data(), with_energy);
+  if (pass.inverted) report_instability("inverted");
+  lap(clock, phases_.elements);
+
+  // 2. Contact: crack faces arrive with the contact module.
+
+  // 3. External and body forces.
+  bcs_.add_tractions(t, f_.data());
+  if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
+    for (std::size_t d = 0; d < f_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
+
+  // 4-5. Kick and boundary velocities.
+  kick();
+  bcs_.apply_velocities(t + 0.5 * dt_, v_.data());
+
+  // 6. Energy, probes and output at t^n.
+  account_energy(pass);
+  lap(clock, phases_.integration);
+  for (StepObserver* o : observers_) o->observe(*this);
+  lap(clock, phases_.output);
+
+  // 7. Drift.
+  const double dt = dt_;
+  double* u = u_.data();
+  const double* v = v_.data();
+  const long dofs = long(u_.size());
+#pragma omp parallel for schedule(static) if (dofs >= kParallelMin)
+  for (long d = 0; d < dofs; ++d) u[d] += dt * v[d];
+  ++step_;
+  lap(clock, phases_.integration);
+}
+
+void Simulation::run() {
+  while (step_ < total_steps_) step();
+}
+
+// Central difference with mass-proportional damping C = alpha M, the damping
+// force taken at the mean velocity (v^{n-1/2} + v^{n+1/2})/2:
+//   m (v^{n+1/2} - v^{n-1/2}) / dt = f^n - alpha m (v^{n+1/2} + v^{n-1/2})/2
+// (Belytschko, Liu & Moran 2000, sec. 6.2.1).
+void Simulation::kick() {
+  std::swap(v_, v_prev_);  // v_prev_ = v^{n-1/2}
+  const double dt = dt_;
+  const double a = 0.5 * mass_damping_ * dt;
+  const double keep = (1.0 - a) / (1.0 + a), scale = dt / (1.0 + a);
+  const double* vp = v_prev_.data();
+  const double* f = f_.data();
+  const double* im = inv_mass_.data();
+  double* v = v_.data();
+  const long dofs = long(v_.size());
+#pragma omp parallel for schedule(static) if (dofs >= kParallelMin)
+  for (long d = 0; d < dofs; ++d) v[d] = keep * vp[d] + scale * f[d] * im[d];
+}
+
+// Energy increments of step n, by the work identity of the leapfrog:
+//   m (v^{n+1/2} - v^{n-1/2}) v_bar = f^n v_bar dt,  v_bar the mean velocity,
+// so each force's work over the step is its f^n v_bar dt. For a prescribed
+// dof the external work includes the reaction R = m dv/dt + alpha m v_bar - f^n.
+// Increments are centred on t^n: the value at step n is the sum through
+// step n - 1 plus half of step n's increment.
+void Simulation::account_energy(const ElementPass& pass) {
+  const double dt = dt_, t = time();
+  double dissipated = pass.damping_power * dt;
+  double work = 0;
+  const bool mass_damped = mass_damping_ > 0;
+  const bool gravity = gravity_[0] != 0.0 || gravity_[1] != 0.0;
+  if (mass_damped || gravity) {
+    for (std::size_t d = 0; d < v_.size(); ++d) {
+      const double vbar = 0.5 * (v_[d] + v_prev_[d]);
+      const double m = mass_[d / 2];
+      dissipated += mass_damping_ * m * vbar * vbar * dt;
+      work += m * gravity_[d % 2] * vbar * dt;
+    }
+  }
+  for (int32_t d : bcs_.prescribed_dofs()) {
+    const double vbar = 0.5 * (v_[d] + v_prev_[d]);
+    const double m = mass_[d / 2];
+    // R + f_ext at the dof: f_ext there is gravity only (tractions skip
+    // prescribed dofs), already counted above.
+    const double reaction =
+        m * (v_[d] - v_prev_[d]) / dt + mass_damping_ * m * vbar - (f_[d] - m * gravity_[d % 2]);
+    work += reaction * vbar * dt;
+  }
+  work += bcs_.traction_power(t, v_.data(), v_prev_.data()) * dt;
+
+  energy_.damping_dissipated = dissipated_ + 0.5 * dissipated;
+  energy_.external_work = work_ + 0.5 * work;
+  dissipated_ += dissipated;
+  work_ += work;
+  if (!energy_step()) return;
+
+  double kinetic = 0;
+  for (std::size_t d = 0; d < v_.size(); ++d) {
+    const double vbar = 0.5 * (v_[d] + v_prev_[d]);
+    kinetic += 0.5 * mass_[d / 2] * vbar * vbar;
+  }
+  energy_.kinetic = kinetic;
+  energy_.strain = pass.strain_energy;
+  if (step_ == 0)
+    energy_.reference = kinetic + pass.strain_energy + energy_.damping_dissipated -
+                        energy_.external_work;
+  const double held = energy_.kinetic + energy_.strain;
+  const double budget = std::max(energy_.reference + energy_.external_work, 0.0);
+  // Physical energy can never exceed what went in; an unstable scheme grows
+  // exponentially, so ten times the input is an unambiguous blow-up.
+  if (!std::isfinite(held) || (held > 10.0 * budget && held > 1e-300))
+    report_instability("runaway energy");
+}
+
+void Simulation::report_instability(const char* what) const {
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "unstable at step " << step_ << " (t = " << time() << " s): ";
+  const long k = first_inverted_element(elements_, u_.data());
+  if (k >= 0) {
+    const int32_t e = elements_.mesh_index[k];
+    msg << "element " << (mesh_.triangle_ids.empty() ? e : mesh_.triangle_ids[e])
+        << " is inverted or NaN (J <= 0)";
+  } else {
+    msg << what << " (kinetic + strain energy exceeds 10x the energy put in)";
+  }
+  msg << "; dt = " << format_seconds(dt_) << ", stable estimate "
+      << format_seconds(stable_.dt) << ": use time.dt = \"auto\" or a dt below "
+      << format_seconds(case_.time.safety * stable_.dt);
+  throw InstabilityError(msg.str());
+}
+
+void Simulation::synchronised_velocity(std::vector<double>& out) const {
+  out.resize(v_.size());
+  for (std::size_t d = 0; d < v_.size(); ++d) out[d] = 0.5 * (v_[d] + v_prev_[d]);
+}
+
+void Simulation::stresses(std::vector<double>& out) const {
+  element_stresses(law_, elements_, constants_, u_.data(), v_prev_.data(), out);
+}
+
+}  // namespace fdem

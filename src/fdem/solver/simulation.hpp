@@ -1,0 +1,142 @@
+#pragma once
+/// \file The explicit FDEM simulation: state, one readable step, and the
+/// energy balance (SPEC 1.1).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fdem/bc/boundary_conditions.hpp"
+#include "fdem/io/case.hpp"
+#include "fdem/material/elastic_constants.hpp"
+#include "fdem/mesh/mesh.hpp"
+#include "fdem/solver/element_forces.hpp"
+#include "fdem/solver/element_set.hpp"
+#include "fdem/solver/stable_step.hpp"
+
+namespace fdem {
+
+class Simulation;
+
+/// Something that runs after the state of a step is synchronised: probes
+/// and writers. Called once per step for all its work (never per element).
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// Called at time t^n, when displacement u^n, force f^n and the
+  /// synchronised velocity (v^{n-1/2} + v^{n+1/2})/2 are all available.
+  virtual void observe(const Simulation& sim) = 0;
+};
+
+/// The energy balance at a step [J/m] (per unit thickness).
+struct EnergyBalance {
+  double kinetic = 0;             ///< sum of m v^2 / 2, v synchronised
+  double strain = 0;              ///< sum of A0 W
+  double damping_dissipated = 0;  ///< eta D:D and alpha M losses so far
+  double external_work = 0;       ///< work of prescribed velocities, tractions, gravity so far
+  double reference = 0;           ///< K + U + D - W at step 0 (initial energy)
+
+  /// |W + E0 - (K + U + D)| / max(|W| + |E0|, tiny): SPEC 3.3 with the
+  /// initial energy E0 counted as input.
+  double balance_error() const;
+};
+
+/// Wall-clock time spent in each phase of the step [s].
+struct PhaseTimes {
+  double elements = 0, contact_detection = 0, contact_forces = 0, integration = 0, output = 0;
+  double total() const {
+    return elements + contact_detection + contact_forces + integration + output;
+  }
+};
+
+/// One run of one case. Nodal fields are flat arrays of 2 values per node,
+/// interleaved x, y.
+class Simulation {
+ public:
+  /// Sets up mesh-dependent data, the time step, boundary conditions and
+  /// initial velocities. Throws InputError for bad references (boundary,
+  /// region, sensor) or a fixed dt above the stable limit.
+  Simulation(const Case& c, Mesh mesh);
+
+  /// Advances one step, t^n -> t^{n+1}:
+  ///   1. internal forces f^n from u^n and v^{n-1/2};
+  ///   2. contact (none yet);
+  ///   3. external and body forces at t^n;
+  ///   4. kick: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping centred);
+  ///   5. boundary velocities: prescribed components take v(t^{n+1/2});
+  ///   6. energy bookkeeping, then probes and output at t^n;
+  ///   7. drift: u^{n+1} = u^n + dt v^{n+1/2}.
+  /// Observers run before the drift: that is the one instant where u, f and
+  /// v are known at the same time. Throws InstabilityError on NaN, an
+  /// inverted element or runaway energy.
+  void step();
+
+  /// Runs `total_steps()` steps.
+  void run();
+
+  /// Replaces the velocity before the first step (2 values per node) [m/s];
+  /// prescribed components keep their boundary values.
+  void set_velocity(const std::vector<double>& v);
+
+  void add_observer(StepObserver* observer) { observers_.push_back(observer); }
+
+  const Case& config() const { return case_; }
+  const Mesh& mesh() const { return mesh_; }
+  const ElasticConstants& constants() const { return constants_; }
+  LawKind law() const { return law_; }
+  const StableStep& stable() const { return stable_; }
+  double dt() const { return dt_; }
+  std::size_t total_steps() const { return total_steps_; }
+  /// Index n of the current step (during observers: the step being taken).
+  std::size_t step_index() const { return step_; }
+  /// t^n = n dt [s].
+  double time() const { return double(step_) * dt_; }
+  const std::vector<double>& displacement() const { return u_; }
+  /// v^{n+1/2} during observers.
+  const std::vector<double>& velocity_half() const { return v_; }
+  /// v^{n-1/2} during observers.
+  const std::vector<double>& velocity_previous() const { return v_prev_; }
+  /// Synchronised velocity (v^{n-1/2} + v^{n+1/2})/2 into `out`.
+  void synchronised_velocity(std::vector<double>& out) const;
+  /// Cauchy stress of each element in mesh order (xx, yy, xy) [Pa].
+  void stresses(std::vector<double>& out) const;
+  /// Lumped nodal masses [kg/m].
+  const std::vector<double>& masses() const { return mass_; }
+  /// The energy balance; complete on steps where energy_step() is true.
+  const EnergyBalance& energy() const { return energy_; }
+  /// Whether this step evaluates the strain energy.
+  bool energy_step() const { return step_ % std::size_t(case_.output.energy_every) == 0; }
+  const PhaseTimes& phases() const { return phases_; }
+
+ private:
+  void initial_velocities();
+  void kick();
+  void account_energy(const ElementPass& pass);
+  [[noreturn]] void report_instability(const char* what) const;
+
+  Case case_;
+  Mesh mesh_;
+  ElementSet elements_;
+  ElasticConstants constants_;
+  LawKind law_;
+  BoundaryConditions bcs_;
+  StableStep stable_;
+  double dt_ = 0;
+  std::size_t total_steps_ = 0;
+  std::size_t step_ = 0;
+
+  std::vector<double> mass_;       ///< lumped mass per node [kg/m]
+  std::vector<double> inv_mass_;   ///< 1/m per dof
+  std::vector<double> u_;          ///< u^n [m]
+  std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
+  std::vector<double> v_prev_;     ///< v^{n-1/2} after the kick [m/s]
+  std::vector<double> f_;          ///< f^n [N/m]
+  double mass_damping_ = 0;        ///< alpha [1/s]
+  std::array<double, 2> gravity_{};
+
+  EnergyBalance energy_;
+  double dissipated_ = 0, work_ = 0;  ///< accumulated through the previous step
+  PhaseTimes phases_;
+  std::vector<StepObserver*> observers_;
+};
+
+}  // namespace fdem

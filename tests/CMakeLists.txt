@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per folder; every tests/<folder>/test_*.cpp joins it.
+foreach(suite unit physics)
+  file(GLOB SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/test_*.cpp)
+  if(SUITE_SOURCES)
+    add_executable(fdem_${suite}_tests ${SUITE_SOURCES})
+    target_link_libraries(fdem_${suite}_tests PRIVATE fdem_lib GTest::gtest_main)
+    target_include_directories(fdem_${suite}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(fdem_${suite}_tests PRIVATE
+      FDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/cases"
+      FDEM_EXE="$<TARGET_FILE:fdem>")
+    add_dependencies(fdem_${suite}_tests fdem)
+    gtest_discover_tests(fdem_${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()

@@ -1,0 +1,44 @@
+#pragma once
+// A structured mesh of right triangles for tests: analytic geometry, known
+// element size, no mesher involved.
+#include <algorithm>
+
+#include "fdem/mesh/mesh.hpp"
+
+namespace fdem::test {
+
+/// [0, width] x [0, height] cut into nx x ny squares, each split along its
+/// diagonal into two CCW triangles. Boundaries bottom, top, left, right;
+/// region "plate".
+inline Mesh structured_rectangle(double width, double height, int nx, int ny) {
+  Mesh m;
+  auto node = [&](int i, int j) { return int32_t(j * (nx + 1) + i); };
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      m.x.push_back(width * i / nx);
+      m.y.push_back(height * j / ny);
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int32_t a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  for (std::size_t e = 0; e < m.triangles.size(); ++e) {
+    m.triangle_ids.push_back(int64_t(e) + 1);
+    m.regions["plate"].push_back(int32_t(e));
+  }
+  auto side = [&](const char* name, auto at, int count) {
+    Boundary& b = m.boundaries[name];
+    for (int k = 0; k < count; ++k) b.edges.push_back({at(k), at(k + 1)});
+    for (int k = 0; k <= count; ++k) b.nodes.push_back(at(k));
+    std::sort(b.nodes.begin(), b.nodes.end());
+  };
+  side("bottom", [&](int k) { return node(k, 0); }, nx);
+  side("top", [&](int k) { return node(k, ny); }, nx);
+  side("left", [&](int k) { return node(0, k); }, ny);
+  side("right", [&](int k) { return node(nx, k); }, ny);
+  return m;
+}
+
+}  // namespace fdem::test
