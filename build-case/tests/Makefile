@@ -227,6 +227,30 @@ unit/test_case_reader.cpp.s:
 	cd /work/main/build-case && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/fdem_unit_tests.dir/build.make tests/CMakeFiles/fdem_unit_tests.dir/unit/test_case_reader.cpp.s
 .PHONY : unit/test_case_reader.cpp.s
 
+unit/test_cli.o: unit/test_cli.cpp.o
+.PHONY : unit/test_cli.o
+
+# target to build an object file
+unit/test_cli.cpp.o:
+	cd /work/main/build-case && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/fdem_unit_tests.dir/build.make tests/CMakeFiles/fdem_unit_tests.dir/unit/test_cli.cpp.o
+.PHONY : unit/test_cli.cpp.o
+
+unit/test_cli.i: unit/test_cli.cpp.i
+.PHONY : unit/test_cli.i
+
+# target to preprocess a source file
+unit/test_cli.cpp.i:
+	cd /work/main/build-case && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/fdem_unit_tests.dir/build.make tests/CMakeFiles/fdem_unit_tests.dir/unit/test_cli.cpp.i
+.PHONY : unit/test_cli.cpp.i
+
+unit/test_cli.s: unit/test_cli.cpp.s
+.PHONY : unit/test_cli.s
+
+# target to generate assembly for a file
+unit/test_cli.cpp.s:
+	cd /work/main/build-case && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/fdem_unit_tests.dir/build.make tests/CMakeFiles/fdem_unit_tests.dir/unit/test_cli.cpp.s
+.PHONY : unit/test_cli.cpp.s
+
 unit/test_element_forces.o: unit/test_element_forces.cpp.o
 .PHONY : unit/test_element_forces.o
 
@@ -295,6 +319,9 @@ help:
 	@echo "... unit/test_case_reader.o"
 	@echo "... unit/test_case_reader.i"
 	@echo "... unit/test_case_reader.s"
+	@echo "... unit/test_cli.o"
+	@echo "... unit/test_cli.i"
+	@echo "... unit/test_cli.s"
 	@echo "... unit/test_element_forces.o"
 	@echo "... unit/test_element_forces.i"
 	@echo "... unit/test_element_forces.s"

@@ -1,5 +1,6 @@
 // Unit tests of the case-file reader (io/case_reader.cpp and its helpers).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -7,8 +8,6 @@
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <unistd.h>
 
 #include "fdem/core/error.hpp"
 #include "fdem/io/case.hpp"
@@ -53,8 +52,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 // Every field of each spec, for whole-case comparisons.
 auto fields(const GeometrySpec& g) { return std::tie(g.width, g.height, g.mesh_size, g.mesh); }
 auto fields(const MaterialSpec& m) {
-  return std::tie(m.law, m.plane, m.density, m.youngs_modulus, m.poisson_ratio,
-                  m.viscous_damping, m.mass_damping);
+  return std::tie(m.law, m.plane, m.density, m.youngs_modulus, m.poisson_ratio, m.viscous_damping,
+                  m.mass_damping);
 }
 auto fields(const ExcitationSpec& e) {
   return std::tie(e.boundary, e.type, e.component, e.waveform, e.frequency, e.strain,
@@ -245,16 +244,21 @@ INSTANTIATE_TEST_SUITE_P(
                    "\"roller\", \"traction\")"},
         BadSnippet{"bc_no_boundary", "[[boundary_conditions]]\ntype = \"fixed\"\n",
                    "missing key 'boundary_conditions.0.boundary'"},
-        BadSnippet{"bc_empty_boundary", "[[boundary_conditions]]\nboundary = \"\"\ntype = \"fixed\"\n",
+        BadSnippet{"bc_empty_boundary",
+                   "[[boundary_conditions]]\nboundary = \"\"\ntype = \"fixed\"\n",
                    "boundary_conditions.0.boundary"},
-        BadSnippet{"bc_component",
-                   "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"roller\"\ncomponent = \"xy\"\n",
-                   "boundary_conditions.0.component"},
-        BadSnippet{"traction_size",
-                   "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"traction\"\ntraction = [1e6]\n",
-                   "boundary_conditions.0.traction: expected an array of 2 numbers"},
-        BadSnippet{"bc_ramp", "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"fixed\"\nramp_time = -1\n",
-                   "boundary_conditions.0.ramp_time"},
+        BadSnippet{
+            "bc_component",
+            "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"roller\"\ncomponent = \"xy\"\n",
+            "boundary_conditions.0.component"},
+        BadSnippet{
+            "traction_size",
+            "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"traction\"\ntraction = [1e6]\n",
+            "boundary_conditions.0.traction: expected an array of 2 numbers"},
+        BadSnippet{
+            "bc_ramp",
+            "[[boundary_conditions]]\nboundary = \"top\"\ntype = \"fixed\"\nramp_time = -1\n",
+            "boundary_conditions.0.ramp_time"},
         BadSnippet{"box_order", "[[initial_velocity]]\nbox = [1e-3, 0, 0, 1e-3]\n",
                    "initial_velocity.0.box"},
         BadSnippet{"box_size", "[[initial_velocity]]\nbox = [0, 0, 1e-3]\n",
@@ -303,7 +307,7 @@ TEST(CaseReader, UnknownKeyFarFromAllListsValidKeys) {
   EXPECT_NE(message.find("unknown key 'contact' (valid keys here: name, geometry, material"),
             std::string::npos)
       << message;
-  EXPECT_EQ(message.rfind("case.toml:2:", 0), 0u) << message;  // where the key is
+  EXPECT_EQ(message.rfind("case.toml:3:", 0), 0u) << message;  // where the key is
 }
 
 TEST(KeySuggestion, EditDistance) {
@@ -377,11 +381,11 @@ TEST_P(BadOverride, NamesTheOverride) {
 
 INSTANTIATE_TEST_SUITE_P(CaseReader, BadOverride,
                          ::testing::Values("material.density", "=1", " = 1", "material..density=1",
-                                           "material.density.=1", "material.density=",
-                                           "material.density=[1,", "material.density=1e-6x",
-                                           "material.density=1\nlaw = 2",
+                                           "material.density.=1",
+                                           "material.density=", "material.density=[1,",
+                                           "material.density=1e-6x", "material.density=1\nlaw = 2",
                                            "sensors.5.every=1", "sensors.first.every=1",
-                                           "material.density.x=1", "excitation.0.strain.2=1"));
+                                           "sensors.0.name.x=1", "excitation.0.strain.2=1"));
 
 // ---- resolved TOML --------------------------------------------------------------
 
@@ -461,6 +465,24 @@ TEST(TomlWriter, FormatsNumbersShortestAndExact) {
     const Case c = parse("[material]\ndensity = " + format_toml_number(v) + "\n" + minimal);
     EXPECT_EQ(c.material.density, v) << format_toml_number(v);
   }
+}
+
+TEST(CaseReader, DocumentedExampleIsValid) {
+  // The first ```toml block of docs/case-file.md: the paper's intact plate.
+  std::ifstream doc(data_dir + "/../../docs/case-file.md");
+  ASSERT_TRUE(doc);
+  std::string line, example;
+  while (std::getline(doc, line) && line != "```toml") {
+  }
+  while (std::getline(doc, line) && line != "```") example += line + "\n";
+  const Case c = parse(example);
+  EXPECT_EQ(c.name, "intact_plate");
+  EXPECT_EQ(c.geometry.height, 50e-3);
+  ASSERT_EQ(c.excitation.size(), 1u);
+  EXPECT_EQ(c.excitation[0].strain, 1e-6);
+  ASSERT_EQ(c.sensors.size(), 1u);
+  EXPECT_EQ(c.sensors[0].position, (std::array<double, 2>{12.5e-3, 30e-3}));
+  EXPECT_EQ(c.time.dt, 4e-9);
 }
 
 // ---- the bad case files -------------------------------------------------------------

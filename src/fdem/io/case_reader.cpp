@@ -151,7 +151,8 @@ class Checker {
               std::initializer_list<const char*> choices) const {
     if (std::find(choices.begin(), choices.end(), value) != choices.end()) return;
     std::string valid;
-    for (const char* choice : choices) valid += (valid.empty() ? "\"" : ", \"") + std::string(choice) + "\"";
+    for (const char* choice : choices)
+      valid += (valid.empty() ? "\"" : ", \"") + std::string(choice) + "\"";
     fail(key, "unknown value \"" + value + "\" (valid: " + valid + ")");
   }
 

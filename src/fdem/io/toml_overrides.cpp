@@ -19,15 +19,14 @@ std::string_view trim(std::string_view s) {
 }
 
 bool is_index(std::string_view part) {
-  return !part.empty() && std::all_of(part.begin(), part.end(),
-                                      [](unsigned char c) { return std::isdigit(c); });
+  return !part.empty() &&
+         std::all_of(part.begin(), part.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 bool is_bare_word(std::string_view text) {
   return !text.empty() && std::isalpha(static_cast<unsigned char>(text[0])) &&
-         std::all_of(text.begin(), text.end(), [](unsigned char c) {
-           return std::isalnum(c) || c == '_' || c == '-';
-         });
+         std::all_of(text.begin(), text.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
 /// The index that `part` names in an array, or nullopt when it is not an index.
@@ -53,10 +52,11 @@ class Override {
     if (auto* table = container.as_table()) return table->get(part);
     toml::array& array = *container.as_array();
     const std::optional<std::size_t> index = index_of(part);
-    if (!index) fail("'" + path + "' is an array: expected an index, got '" + std::string(part) + "'");
+    if (!index)
+      fail("'" + path + "' is an array: expected an index, got '" + std::string(part) + "'");
     if (*index > array.size())
-      fail("index " + std::string(part) + " is beyond the end of '" + path + "' (" +
-           std::to_string(array.size()) + " elements; index " + std::to_string(array.size()) +
+      fail("index " + std::string(part) + " is beyond the end of '" + path + "', which has " +
+           std::to_string(array.size()) + " (index " + std::to_string(array.size()) +
            " appends one)");
     return *index < array.size() ? &array[*index] : nullptr;
   }
@@ -64,7 +64,8 @@ class Override {
   /// Sets element `part` of `container` to a copy of `node`; `part` must have
   /// passed child().
   static toml::node& put(toml::node& container, std::string_view part, const toml::node& node) {
-    if (auto* table = container.as_table()) return table->insert_or_assign(part, node).first->second;
+    if (auto* table = container.as_table())
+      return table->insert_or_assign(part, node).first->second;
     toml::array& array = *container.as_array();
     const std::size_t index = *index_of(part);
     if (index == array.size()) {
@@ -103,8 +104,8 @@ void apply_override(toml::table& doc, std::string_view assignment) {
     parsed = toml::parse("value = " + std::string(text));
   } catch (const toml::parse_error& error) {
     if (!is_bare_word(text))
-      override_.fail("bad TOML value '" + std::string(text) + "': " +
-                     std::string(error.description()) + " (strings need quotes: key=\"text\")");
+      override_.fail("bad TOML value '" + std::string(text) +
+                     "': " + std::string(error.description()));
     parsed.insert("value", std::string(text));
   }
   if (parsed.size() != 1) override_.fail("bad TOML value '" + std::string(text) + "'");

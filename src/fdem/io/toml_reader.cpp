@@ -11,13 +11,20 @@ namespace {
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array";
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    default: return "date/time";
+    case toml::node_type::table:
+      return "table";
+    case toml::node_type::array:
+      return "array of size " + std::to_string(node.as_array()->size());
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "float";
+    case toml::node_type::boolean:
+      return "boolean";
+    default:
+      return "date/time";
   }
 }
 
@@ -35,8 +42,8 @@ std::string join(const std::string& path, std::string_view key) {
 }  // namespace
 
 TomlReader::TomlReader(const toml::table& doc, toml::table& resolved, std::string source)
-    : TomlReader(std::make_shared<Record>(Record{std::move(source), {}, {}}), &doc, &resolved,
-                 "") {}
+    : TomlReader(std::make_shared<Record>(Record{std::move(source), {}, {}}), &doc, &resolved, "") {
+}
 
 TomlReader::TomlReader(std::shared_ptr<Record> record, const toml::table* in, toml::table* out,
                        std::string path)
@@ -143,10 +150,7 @@ std::vector<double> TomlReader::read_numbers(std::string_view key, std::size_t n
     const toml::array* array = node->as_array();
     if (!array || array->size() != n) type_error(key, *node, expected);
     values.clear();
-    for (const toml::node& element : *array) {
-      if (!element.is_number()) type_error(key, *node, expected);
-      values.push_back(to_number(key, element));
-    }
+    for (const toml::node& element : *array) values.push_back(to_number(key, element));
   }
   if (!values.empty()) {
     toml::array resolved;
@@ -166,7 +170,8 @@ TomlReader TomlReader::table(std::string_view key) {
 
 std::vector<TomlReader> TomlReader::tables(std::string_view key) {
   const toml::node* node = find(key);
-  if (node && !node->is_array()) type_error(key, *node, "an array of tables ([[" + path(key) + "]])");
+  if (node && !node->is_array())
+    type_error(key, *node, "an array of tables ([[" + path(key) + "]])");
   out_->insert_or_assign(key, toml::array{});
   toml::array& resolved = *out_->get(key)->as_array();
   std::vector<TomlReader> readers;

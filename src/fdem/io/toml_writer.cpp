@@ -22,7 +22,8 @@ void write_value(std::ostream& os, const toml::node& node) {
     }
     os << ']';
   } else {
-    node.visit([&](const auto& value) { os << value; });  // toml++ quotes and escapes strings
+    // Strings in double quotes, escaped by toml++.
+    os << toml::toml_formatter(node, toml::format_flags::allow_unicode_strings);
   }
 }
 

@@ -41,8 +41,10 @@ struct MunjizaLaw {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
-  /// Cauchy stress, and D = sym(dF/dt F^{-1}) for the viscous term.
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd_out) {
+  /// Cauchy stress; with damping, adds eta D with D = sym(dF/dt F^{-1}) and
+  /// stores D:D [1/s^2] in *dd.
+  template <bool with_damping>
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd) {
     const double t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
     const double inv_j = 1.0 / (1.0 + t);
     const double exx = k.h00 + 0.5 * (k.h00 * k.h00 + k.h01 * k.h01);
@@ -51,15 +53,20 @@ struct MunjizaLaw {
     // (J - 1/J) = (J^2 - 1)/J with J^2 - 1 = t (2 + t): no cancellation.
     const double vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
     const double two_mu_j = 2.0 * c.mu * inv_j;
-    // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
-    const double f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
-    const double f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
-    const double lxx = k.d00 * f00 + k.d01 * f10;
-    const double lyy = k.d10 * f01 + k.d11 * f11;
-    const double lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
-    if (dd_out) *dd_out = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;  // D:D [1/s^2]
-    return {two_mu_j * exx + vol + c.eta * lxx, two_mu_j * eyy + vol + c.eta * lyy,
-            two_mu_j * exy + c.eta * lxy};
+    Stress2 s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy};
+    if constexpr (with_damping) {
+      // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
+      const double f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
+      const double f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
+      const double lxx = k.d00 * f00 + k.d01 * f10;
+      const double lyy = k.d10 * f01 + k.d11 * f11;
+      const double lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
+      *dd = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;
+      s.xx += c.eta * lxx;
+      s.yy += c.eta * lyy;
+      s.xy += c.eta * lxy;
+    }
+    return s;
   }
 
   /// Strain energy per reference area [J/m^2] of the hyperelastic potential
@@ -88,13 +95,20 @@ struct LinearLaw {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd_out) {
+  /// Hooke stress; with damping, adds eta D and stores D:D in *dd.
+  template <bool with_damping>
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd) {
     const double exy = 0.5 * (k.h01 + k.h10);
     const double vol = c.lambda * (k.h00 + k.h11);
-    const double dxy = 0.5 * (k.d01 + k.d10);
-    if (dd_out) *dd_out = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
-    return {2.0 * c.mu * k.h00 + vol + c.eta * k.d00, 2.0 * c.mu * k.h11 + vol + c.eta * k.d11,
-            2.0 * c.mu * exy + c.eta * dxy};
+    Stress2 s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy};
+    if constexpr (with_damping) {
+      const double dxy = 0.5 * (k.d01 + k.d10);
+      *dd = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
+      s.xx += c.eta * k.d00;
+      s.yy += c.eta * k.d11;
+      s.xy += c.eta * dxy;
+    }
+    return s;
   }
 
   /// W = mu eps:eps + lambda_f/2 (tr eps)^2 [J/m^2].

@@ -17,16 +17,24 @@ namespace {
 constexpr long kParallelMin = 1024;
 
 /// H and dF/dt of element k: [w1 - w0, w2 - w0] F0^{-1} for w = u, v.
+/// Without velocity, dF/dt is left zero (no damping: nothing reads it).
+template <bool with_velocity>
 inline Kinematics kinematics(const ElementSet& s, std::size_t k, const double* u, const double* v) {
   const int32_t i0 = 2 * s.n0[k], i1 = 2 * s.n1[k], i2 = 2 * s.n2[k];
+  const double g00 = s.g00[k], g01 = s.g01[k], g10 = s.g10[k], g11 = s.g11[k];
   const double a1x = u[i1] - u[i0], a1y = u[i1 + 1] - u[i0 + 1];
   const double a2x = u[i2] - u[i0], a2y = u[i2 + 1] - u[i0 + 1];
-  const double b1x = v[i1] - v[i0], b1y = v[i1 + 1] - v[i0 + 1];
-  const double b2x = v[i2] - v[i0], b2y = v[i2 + 1] - v[i0 + 1];
-  const double g00 = s.g00[k], g01 = s.g01[k], g10 = s.g10[k], g11 = s.g11[k];
-  return {a1x * g00 + a2x * g10, a1x * g01 + a2x * g11, a1y * g00 + a2y * g10,
-          a1y * g01 + a2y * g11, b1x * g00 + b2x * g10, b1x * g01 + b2x * g11,
-          b1y * g00 + b2y * g10, b1y * g01 + b2y * g11};
+  Kinematics kin{a1x * g00 + a2x * g10, a1x * g01 + a2x * g11, a1y * g00 + a2y * g10,
+                 a1y * g01 + a2y * g11, 0.0, 0.0, 0.0, 0.0};
+  if constexpr (with_velocity) {
+    const double b1x = v[i1] - v[i0], b1y = v[i1 + 1] - v[i0 + 1];
+    const double b2x = v[i2] - v[i0], b2y = v[i2 + 1] - v[i0 + 1];
+    kin.d00 = b1x * g00 + b2x * g10;
+    kin.d01 = b1x * g01 + b2x * g11;
+    kin.d10 = b1y * g00 + b2y * g10;
+    kin.d11 = b1y * g01 + b2y * g11;
+  }
+  return kin;
 }
 
 template <class Law, bool with_energy, bool with_damping>
@@ -36,14 +44,14 @@ ElementPass assemble(const ElementSet& s, const ElasticConstants& c, const doubl
   int inverted = 0;
   for (std::size_t colour = 0; colour < s.colour_count(); ++colour) {
     const long begin = long(s.colour_begin[colour]), end = long(s.colour_begin[colour + 1]);
-#pragma omp parallel for schedule(static) if (end - begin >= kParallelMin) \
+#pragma omp parallel for simd schedule(static) if (end - begin >= kParallelMin) \
     reduction(+ : energy, power) reduction(| : inverted)
     for (long k = begin; k < end; ++k) {
-      const Kinematics kin = kinematics(s, k, u, v);
+      const Kinematics kin = kinematics<with_damping>(s, k, u, v);
       const double j = Law::jacobian(kin);
       inverted |= !(j > 0.0);
       double dd = 0;
-      const Stress2 t = Law::stress(kin, c, with_damping ? &dd : nullptr);
+      const Stress2 t = Law::template stress<with_damping>(kin, c, &dd);
       // Edge vectors d1 = x1 - x0, d2 = x2 - x0: current or reference.
       double d1x = s.e1x[k], d1y = s.e1y[k], d2x = s.e2x[k], d2y = s.e2y[k];
       if constexpr (Law::current_normals) {
@@ -94,7 +102,8 @@ void stresses_law(const ElementSet& s, const ElasticConstants& c, const double* 
                   std::vector<double>& out) {
   out.assign(3 * s.size(), 0.0);
   for (std::size_t k = 0; k < s.size(); ++k) {
-    const Stress2 t = Law::stress(kinematics(s, k, u, v), c, nullptr);
+    double dd;
+    const Stress2 t = Law::template stress<true>(kinematics<true>(s, k, u, v), c, &dd);
     const std::size_t e = 3 * std::size_t(s.mesh_index[k]);
     out[e] = t.xx;
     out[e + 1] = t.yy;
@@ -122,7 +131,7 @@ void element_stresses(LawKind law, const ElementSet& elements, const ElasticCons
 
 long first_inverted_element(const ElementSet& elements, const double* u) {
   for (std::size_t k = 0; k < elements.size(); ++k) {
-    const Kinematics kin = kinematics(elements, k, u, u);
+    const Kinematics kin = kinematics<false>(elements, k, u, u);
     if (!(MunjizaLaw::jacobian(kin) > 0.0)) return long(k);
   }
   return -1;

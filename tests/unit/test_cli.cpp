@@ -1,0 +1,155 @@
+// The fdem program as outside tools meet it (SPEC 3): exit statuses,
+// messages that name the key, and the output folder.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string err;  ///< stderr
+};
+
+/// Runs `fdem <args>` and captures its exit status and stderr.
+Result fdem(const std::string& args) {
+  const std::string cmd = std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
+  const int w = pclose(p);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fdem_cli_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kSmall = std::string(FDEM_TEST_DATA) + "/small_plate.toml";
+
+class BadInput : public ::testing::TestWithParam<std::string> {};
+
+// Each file in tests/cases/bad has one fault and names, in its first line
+// `# expect: KEY`, the key that the message must contain.
+TEST_P(BadInput, ExitsTwoNamingTheKey) {
+  const fs::path file = fs::path(FDEM_TEST_DATA) / "bad" / GetParam();
+  std::ifstream in(file);
+  std::string first;
+  std::getline(in, first);
+  ASSERT_EQ(first.rfind("# expect: ", 0), 0u) << file;
+  const std::string key = first.substr(10);
+  const Result r = fdem("run " + file.string() + " --quiet -o " + scratch(GetParam()).string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(key), std::string::npos) << "message does not name " << key << ": " << r.err;
+}
+
+std::vector<std::string> bad_files() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(fs::path(FDEM_TEST_DATA) / "bad"))
+    if (e.path().extension() == ".toml") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(bad_files()),
+                         [](const auto& info) { return fs::path(info.param).stem().string(); });
+
+TEST(BadInput, AtLeastTwelveFaultsAreCovered) { EXPECT_GE(bad_files().size(), 12u); }
+
+TEST(BadInput, BadArgumentsExitTwo) {
+  EXPECT_EQ(fdem("run").status, 2);
+  EXPECT_EQ(fdem("frobnicate x.toml").status, 2);
+  EXPECT_EQ(fdem("run " + kSmall + " --threads -1").status, 2);
+  const Result r = fdem("run " + kSmall + " --set material.density");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("material.density"), std::string::npos) << r.err;
+  const Result missing = fdem("run /nonexistent/case.toml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/case.toml"), std::string::npos) << missing.err;
+}
+
+TEST(Run, WritesTheOutputContract) {
+  const fs::path out = scratch("run");
+  const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() +
+                        " --set output.fields_every=10 --set time.duration=4e-6");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read(out / "sensors.csv").substr(0, 16), "t,s.ux,s.uy,s.vx");
+  EXPECT_EQ(read(out / "energy.csv").substr(0, 59),
+            "t,kinetic,strain,contact,damping_dissipated,friction_dissip");
+  EXPECT_NE(read(out / "case.resolved.toml").find("duration = 4e-06"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "fields.pvd"));
+  const auto s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_TRUE(s["complete"].get<bool>());
+  EXPECT_EQ(s["case"], "small_plate");
+  for (const char* key : {"nodes", "elements", "contact_elements", "min_altitude"})
+    EXPECT_TRUE(s["mesh"].contains(key)) << key;
+  for (const char* key : {"dt", "dt_stable", "steps", "duration"})
+    EXPECT_TRUE(s["time"].contains(key)) << key;
+  for (const char* key : {"elements", "contact_detection", "contact_forces", "integration", "output"})
+    EXPECT_TRUE(s["performance"]["phases_s"].contains(key)) << key;
+  EXPECT_GT(s["performance"]["ns_per_element_step"].get<double>(), 0.0);
+  EXPECT_LT(s["energy"]["balance_error"].get<double>(), 0.01);
+  EXPECT_GT(s["sensors"]["s"]["vy"]["peak"].get<double>(), 0.0);
+}
+
+// An unstable run stops with exit 3; the files written so far stay valid:
+// whole CSV rows and a summary marked incomplete that names the step.
+TEST(Run, InstabilityExitsThreeAndKeepsValidFiles) {
+  const fs::path out = scratch("unstable");
+  const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() +
+                        " --set time.dt=1e-6 --set time.allow_unstable=true" +
+                        " --set time.duration=1e-3 --set sensors.0.every=1");
+  ASSERT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("step"), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_FALSE(s["complete"].get<bool>());
+  EXPECT_NE(s["error"].get<std::string>().find("unstable at step"), std::string::npos);
+  const std::string csv = read(out / "sensors.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
+  std::istringstream lines(csv);
+  std::string line;
+  while (std::getline(lines, line))
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 4) << line;
+}
+
+TEST(Run, UnwritableOutputExitsFour) {
+  const Result r = fdem("run " + kSmall + " --quiet -o /proc/fdem_cannot_write");
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("/proc/fdem_cannot_write"), std::string::npos) << r.err;
+}
+
+TEST(Mesh, PrintsStatisticsAndWritesVtu) {
+  const fs::path out = scratch("mesh");
+  fs::create_directories(out);
+  const std::string cmd = std::string(FDEM_EXE) + " mesh " + kSmall + " -o " +
+                          (out / "m.vtu").string();
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+  EXPECT_EQ(pclose(p), 0);
+  for (const char* word : {"nodes", "elements", "min altitude", "quality"})
+    EXPECT_NE(text.find(word), std::string::npos) << text;
+  EXPECT_NE(read(out / "m.vtu").find("UnstructuredGrid"), std::string::npos);
+}
+
+}  // namespace
