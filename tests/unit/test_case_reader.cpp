@@ -384,7 +384,7 @@ INSTANTIATE_TEST_SUITE_P(CaseReader, BadOverride,
                                            "material.density.=1",
                                            "material.density=", "material.density=[1,",
                                            "material.density=1e-6x", "material.density=1\nlaw = 2",
-                                           "sensors.5.every=1", "sensors.first.every=1",
+                                           "sensors.2.every=1", "sensors.first.every=1",
                                            "sensors.0.name.x=1", "excitation.0.strain.2=1"));
 
 // ---- resolved TOML --------------------------------------------------------------

@@ -341,3 +341,35 @@ TEST(WriteMsh, UnwritablePathThrowsOutputError) {
 
 }  // namespace
 }  // namespace fdem
+
+#include "fdem/mesh/bodies.hpp"
+#include "support/structured_mesh.hpp"
+
+namespace fdem {
+namespace {
+
+// Two squares side by side that share no node are two bodies; joining them
+// through one shared node makes one.
+TEST(Bodies, ConnectedPiecesBecomeRegions) {
+  Mesh a = test::structured_rectangle(1.0, 1.0, 2, 2);
+  const std::size_t offset = a.node_count();
+  const Mesh b = test::structured_rectangle(1.0, 1.0, 2, 2);
+  for (std::size_t n = 0; n < b.node_count(); ++n) {
+    a.x.push_back(b.x[n] + 2.0);
+    a.y.push_back(b.y[n]);
+  }
+  for (auto t : b.triangles) {
+    for (auto& n : t) n += int32_t(offset);
+    a.triangles.push_back(t);
+  }
+  Mesh split = a;
+  EXPECT_EQ(add_body_regions(split), 2u);
+  EXPECT_EQ(split.regions.at("body0").size(), 8u);
+  EXPECT_EQ(split.regions.at("body1").size(), 8u);
+  EXPECT_EQ(split.regions.at("body1").front(), 8);
+  a.triangles.push_back({2, int32_t(offset), int32_t(offset) + 3});
+  EXPECT_EQ(add_body_regions(a), 1u);
+}
+
+}  // namespace
+}  // namespace fdem

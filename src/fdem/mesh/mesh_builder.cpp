@@ -3,12 +3,15 @@
 
 #include <filesystem>
 
+#include "fdem/mesh/bodies.hpp"
+
 namespace fdem {
 
 Mesh build_mesh(const Case& c) {
   if (c.geometry.mesh.empty()) {
     Mesh mesh = mesh_plate(c.geometry);
     check_and_orient(mesh, "plate");
+    add_body_regions(mesh);
     return mesh;
   }
   std::filesystem::path path(c.geometry.mesh);
@@ -16,6 +19,7 @@ Mesh build_mesh(const Case& c) {
   const std::string file = path.lexically_normal().string();
   Mesh mesh = import_msh(file);
   check_and_orient(mesh, file);
+  add_body_regions(mesh);
   return mesh;
 }
 

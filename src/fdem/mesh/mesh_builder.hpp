@@ -26,7 +26,8 @@ Mesh import_msh(const std::string& path);
 void write_msh(const Mesh& mesh, const std::string& path);
 
 /// The mesh of a case: `geometry.mesh` (relative to the case file's folder)
-/// when given, else the plate. The result is oriented and checked.
+/// when given, else the plate. The result is oriented and checked, and its
+/// connected pieces are regions body0, body1, ... (add_body_regions).
 Mesh build_mesh(const Case& c);
 
 }  // namespace fdem

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-case/tests/fdem_physics_tests[1]_tests.cmake")
-  include("/work/main/build-case/tests/fdem_physics_tests[1]_tests.cmake")
-else()
-  add_test(fdem_physics_tests_NOT_BUILT fdem_physics_tests_NOT_BUILT)
-endif()
