@@ -153,3 +153,27 @@ TEST(Mesh, PrintsStatisticsAndWritesVtu) {
 }
 
 }  // namespace
+
+namespace {
+
+// Threads change who computes an element, never the order in which a node
+// receives its forces (colour by colour), so results are bit-identical. The
+// mesh is fine enough (about 15,000 triangles) that each colour is split
+// between the threads.
+TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
+  std::string csv[2];
+  for (int threads : {1, 2}) {
+    const fs::path out = scratch("threads" + std::to_string(threads));
+    const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() +
+                          " --set geometry.mesh_size=0.07e-3 --set sensors.0.every=1" +
+                          " --threads " + std::to_string(threads));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto s = nlohmann::json::parse(read(out / "summary.json"));
+    ASSERT_GT(s["mesh"]["elements"].get<int>(), 12000);
+    csv[threads - 1] = read(out / "sensors.csv");
+  }
+  EXPECT_GT(csv[0].size(), 1000u);
+  EXPECT_EQ(csv[0], csv[1]);
+}
+
+}  // namespace

@@ -16,9 +16,11 @@ struct Kinematics {
   double d00, d01, d10, d11;  ///< dF/dt, row-major [1/s]
 };
 
-/// Symmetric 2D Cauchy stress [Pa].
+/// Symmetric 2D Cauchy stress [Pa], and D:D [1/s^2] of the rate of
+/// deformation when the law computes damping (else 0).
 struct Stress2 {
   double xx, yy, xy;
+  double dd = 0;
 };
 
 /// t - log(1 + t), accurate for small |t|: the direct difference would lose
@@ -42,9 +44,9 @@ struct MunjizaLaw {
   }
 
   /// Cauchy stress; with damping, adds eta D with D = sym(dF/dt F^{-1}) and
-  /// stores D:D [1/s^2] in *dd.
+  /// reports D:D.
   template <bool with_damping>
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd) {
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c) {
     const double t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
     const double inv_j = 1.0 / (1.0 + t);
     const double exx = k.h00 + 0.5 * (k.h00 * k.h00 + k.h01 * k.h01);
@@ -53,7 +55,7 @@ struct MunjizaLaw {
     // (J - 1/J) = (J^2 - 1)/J with J^2 - 1 = t (2 + t): no cancellation.
     const double vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
     const double two_mu_j = 2.0 * c.mu * inv_j;
-    Stress2 s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy};
+    Stress2 s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy, 0.0};
     if constexpr (with_damping) {
       // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
       const double f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
@@ -61,7 +63,7 @@ struct MunjizaLaw {
       const double lxx = k.d00 * f00 + k.d01 * f10;
       const double lyy = k.d10 * f01 + k.d11 * f11;
       const double lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
-      *dd = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;
+      s.dd = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;
       s.xx += c.eta * lxx;
       s.yy += c.eta * lyy;
       s.xy += c.eta * lxy;
@@ -95,15 +97,15 @@ struct LinearLaw {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
-  /// Hooke stress; with damping, adds eta D and stores D:D in *dd.
+  /// Hooke stress; with damping, adds eta D and reports D:D.
   template <bool with_damping>
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c, double* dd) {
+  static Stress2 stress(const Kinematics& k, const ElasticConstants& c) {
     const double exy = 0.5 * (k.h01 + k.h10);
     const double vol = c.lambda * (k.h00 + k.h11);
-    Stress2 s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy};
+    Stress2 s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy, 0.0};
     if constexpr (with_damping) {
       const double dxy = 0.5 * (k.d01 + k.d10);
-      *dd = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
+      s.dd = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
       s.xx += c.eta * k.d00;
       s.yy += c.eta * k.d11;
       s.xy += c.eta * dxy;

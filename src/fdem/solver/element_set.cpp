@@ -37,7 +37,7 @@ ElementSet make_element_set(const Mesh& mesh) {
 
   ElementSet s;
   for (auto* v : {&s.n0, &s.n1, &s.n2, &s.mesh_index}) v->resize(ne);
-  for (auto* v : {&s.e1x, &s.e1y, &s.e2x, &s.e2y, &s.g00, &s.g01, &s.g10, &s.g11, &s.area0})
+  for (auto* v : {&s.g00, &s.g01, &s.g10, &s.g11, &s.area0})
     v->resize(ne);
   const int colours = ne ? colour[order.back()] + 1 : 0;
   s.colour_begin.assign(colours + 1, ne);
@@ -53,10 +53,6 @@ ElementSet make_element_set(const Mesh& mesh) {
     const double ax = mesh.x[t[1]] - mesh.x[t[0]], ay = mesh.y[t[1]] - mesh.y[t[0]];
     const double bx = mesh.x[t[2]] - mesh.x[t[0]], by = mesh.y[t[2]] - mesh.y[t[0]];
     const double det = ax * by - bx * ay;  // 2 A0 > 0 for a CCW triangle
-    s.e1x[k] = ax;
-    s.e1y[k] = ay;
-    s.e2x[k] = bx;
-    s.e2y[k] = by;
     // Inverse of [[ax, bx], [ay, by]].
     s.g00[k] = by / det;
     s.g01[k] = -bx / det;

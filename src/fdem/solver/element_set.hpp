@@ -15,9 +15,8 @@ namespace fdem {
 /// whatever the thread count: results are bit-identical for 1 or N threads.
 struct ElementSet {
   std::vector<int32_t> n0, n1, n2;  ///< node indices, CCW
-  /// Reference edge matrix F0 = [X1 - X0, X2 - X0] (column-wise) [m].
-  std::vector<double> e1x, e1y, e2x, e2y;
-  /// Its inverse F0^{-1}, row-major [1/m].
+  /// Inverse F0^{-1} of the reference edge matrix F0 = [X1 - X0, X2 - X0],
+  /// row-major [1/m]. Its rows times -2 A0 are the reference edge normals.
   std::vector<double> g00, g01, g10, g11;
   std::vector<double> area0;   ///< reference area A0 [m^2]
   std::vector<int32_t> mesh_index;  ///< index of the element in Mesh::triangles
