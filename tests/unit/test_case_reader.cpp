@@ -67,6 +67,13 @@ auto fields(const TimeSpec& t) { return std::tie(t.duration, t.dt, t.safety, t.a
 auto fields(const SensorSpec& s) { return std::tie(s.name, s.position, s.every); }
 auto fields(const OutputSpec& o) { return std::tie(o.fields_every, o.energy_every); }
 auto fields(const BodyForceSpec& b) { return std::tie(b.gravity); }
+auto fields(const CrackSpec& k) {
+  return std::tie(k.name, k.center, k.length, k.angle, k.aperture, k.tip_taper, k.enabled);
+}
+auto fields(const ContactSpec& k) {
+  return std::tie(k.penalty, k.friction, k.points_per_edge, k.surfaces, k.skin);
+}
+auto fields(const MonitorSpec& m) { return std::tie(m.crack_pairs, m.every); }
 
 template <typename Spec>
 void expect_same(const std::vector<Spec>& a, const std::vector<Spec>& b) {
@@ -77,7 +84,9 @@ void expect_same(const std::vector<Spec>& a, const std::vector<Spec>& b) {
 void expect_same(const Case& a, const Case& b) {
   EXPECT_EQ(std::tie(a.name, a.source, a.base_dir), std::tie(b.name, b.source, b.base_dir));
   EXPECT_EQ(fields(a.geometry), fields(b.geometry));
+  expect_same(a.geometry.cracks, b.geometry.cracks);
   EXPECT_EQ(fields(a.material), fields(b.material));
+  EXPECT_EQ(fields(a.contact), fields(b.contact));
   expect_same(a.excitation, b.excitation);
   expect_same(a.boundary_conditions, b.boundary_conditions);
   expect_same(a.initial_velocity, b.initial_velocity);
@@ -85,6 +94,7 @@ void expect_same(const Case& a, const Case& b) {
   EXPECT_EQ(fields(a.time), fields(b.time));
   expect_same(a.sensors, b.sensors);
   EXPECT_EQ(fields(a.output), fields(b.output));
+  EXPECT_EQ(fields(a.monitors), fields(b.monitors));
 }
 
 // ---- defaults and a valid file --------------------------------------------
@@ -105,9 +115,62 @@ TEST(CaseReader, FillsDefaults) {
   EXPECT_NE(resolved.find("density = 2600.0"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("[[excitation]]"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("strain = 1e-06"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("cracks = []"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("[contact]\npenalty = 5e+11"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("surfaces = \"cracks\""), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("[monitors]\ncrack_pairs = 15\nevery = 50"), std::string::npos)
+      << resolved;
   // Only the amplitude given is resolved.
   EXPECT_EQ(resolved.find("displacement_amplitude"), std::string::npos) << resolved;
   EXPECT_EQ(resolved.find("velocity_amplitude"), std::string::npos) << resolved;
+}
+
+TEST(CaseReader, CrackDefaultsAreThePapersHorizontalCrack) {
+  const Case c = parse(minimal + "[[geometry.cracks]]\n");
+  ASSERT_EQ(c.geometry.cracks.size(), 1u);
+  const CrackSpec& k = c.geometry.cracks[0];
+  EXPECT_EQ(fields(k), fields(CrackSpec{}));
+  // SPEC 2: centred in the 25 x 50 mm plate, length 2W/3, tapers of ~1 mm.
+  EXPECT_EQ(k.name, "crack");
+  EXPECT_EQ(k.center, (std::array<double, 2>{12.5e-3, 25e-3}));
+  EXPECT_EQ(k.length, 16.6667e-3);
+  EXPECT_EQ(k.angle, 0.0);
+  EXPECT_EQ(k.aperture, 0.0);
+  EXPECT_EQ(k.tip_taper, 1e-3);
+  EXPECT_TRUE(k.enabled);
+  EXPECT_TRUE(parse(minimal).geometry.cracks.empty());
+}
+
+TEST(CaseReader, ReadsCracksContactAndMonitors) {
+  const Case c = parse(minimal + R"(
+[[geometry.cracks]]
+name = "inclined-30"
+center = [10e-3, 20e-3]
+length = 5e-3
+angle = 30
+aperture = 5e-8
+tip_taper = 0.5e-3
+enabled = false
+[[geometry.cracks]]
+name = "second_one"
+[contact]
+penalty = 1e12
+friction = 0
+points_per_edge = 1
+surfaces = "all"
+skin = 1e-5
+[monitors]
+crack_pairs = 1
+every = 7
+)");
+  ASSERT_EQ(c.geometry.cracks.size(), 2u);
+  const CrackSpec& k = c.geometry.cracks[0];
+  EXPECT_EQ(fields(k), std::make_tuple("inclined-30", std::array<double, 2>{10e-3, 20e-3}, 5e-3,
+                                       30.0, 5e-8, 0.5e-3, false));
+  EXPECT_EQ(c.geometry.cracks[1].name, "second_one");
+  EXPECT_EQ(c.geometry.cracks[1].length, CrackSpec{}.length);
+  EXPECT_EQ(fields(c.contact), std::make_tuple(1e12, 0.0, 1, "all", 1e-5));
+  EXPECT_EQ(fields(c.monitors), std::make_tuple(1, 7));
 }
 
 TEST(CaseReader, ReadsSmallPlate) {
@@ -279,6 +342,38 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"energy_every", "[output]\nenergy_every = 0\n", "output.energy_every"},
         BadSnippet{"energy_every_huge", "[output]\nenergy_every = 99999999999\n",
                    "output.energy_every"},
+        BadSnippet{"crack_table", "[geometry]\ncracks = 1\n",
+                   "geometry.cracks: expected an array of tables ([[geometry.cracks]])"},
+        BadSnippet{"crack_length", "[[geometry.cracks]]\nlength = 0\n",
+                   "geometry.cracks.0.length: must be > 0, got 0.0"},
+        BadSnippet{"crack_aperture", "[[geometry.cracks]]\naperture = -1e-9\n",
+                   "geometry.cracks.0.aperture: must be >= 0, got -1e-09"},
+        BadSnippet{"crack_taper", "[[geometry.cracks]]\ntip_taper = -1e-3\n",
+                   "geometry.cracks.0.tip_taper: must be >= 0"},
+        BadSnippet{"crack_center", "[[geometry.cracks]]\ncenter = [1e-3]\n",
+                   "geometry.cracks.0.center: expected an array of 2 numbers"},
+        BadSnippet{"crack_angle", "[[geometry.cracks]]\nangle = \"flat\"\n",
+                   "geometry.cracks.0.angle: expected a finite number"},
+        BadSnippet{"crack_enabled", "[[geometry.cracks]]\nenabled = 0\n",
+                   "geometry.cracks.0.enabled: expected a boolean"},
+        BadSnippet{"crack_name", "[[geometry.cracks]]\nname = \"a:b\"\n",
+                   "geometry.cracks.0.name: \"a:b\" must be letters, digits"},
+        BadSnippet{"crack_name_empty", "[[geometry.cracks]]\nname = \"\"\n",
+                   "geometry.cracks.0.name"},
+        BadSnippet{"crack_twice", "[[geometry.cracks]]\n[[geometry.cracks]]\n",
+                   "geometry.cracks.1.name: \"crack\" is the name of an earlier crack"},
+        BadSnippet{"crack_and_mesh", "[geometry]\nmesh = \"part.msh\"\n[[geometry.cracks]]\n",
+                   "geometry.cracks: cannot be combined with geometry.mesh"},
+        BadSnippet{"penalty", "[contact]\npenalty = 0\n", "contact.penalty: must be > 0"},
+        BadSnippet{"friction", "[contact]\nfriction = -0.1\n", "contact.friction: must be >= 0"},
+        BadSnippet{"points_per_edge", "[contact]\npoints_per_edge = 0\n",
+                   "contact.points_per_edge: must be >= 1, got 0"},
+        BadSnippet{"surfaces", "[contact]\nsurfaces = \"faces\"\n",
+                   "contact.surfaces: unknown value \"faces\" (valid: \"cracks\", \"all\")"},
+        BadSnippet{"skin", "[contact]\nskin = -1e-6\n", "contact.skin: must be >= 0"},
+        BadSnippet{"crack_pairs", "[monitors]\ncrack_pairs = 0\n",
+                   "monitors.crack_pairs: must be >= 1, got 0"},
+        BadSnippet{"monitors_every", "[monitors]\nevery = 0\n", "monitors.every: must be >= 1"},
         BadSnippet{"name_path", "name = \"../up\"\n", "name"},
         BadSnippet{"name_space", "name = \"my case\"\n", "name"}),
     [](const ::testing::TestParamInfo<BadSnippet>& info) { return info.param.label; });
@@ -296,6 +391,15 @@ TEST(CaseReader, UnknownKeySuggestsNearest) {
   EXPECT_NE(error_of(plate + "[[sensors]]\nname = \"t\"\npositon = [0, 0]\n")
                 .find("unknown key 'sensors.1.positon' (did you mean 'sensors.1.position'?)"),
             std::string::npos);
+  EXPECT_NE(error_of(minimal + "[[geometry.cracks]]\naperure = 0\n")
+                .find("unknown key 'geometry.cracks.0.aperure' (did you mean "
+                      "'geometry.cracks.0.aperture'?)"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(minimal + "[contact]\npenalt = 1e12\n").find("did you mean 'contact.penalty'?"),
+      std::string::npos);
+  EXPECT_NE(error_of(minimal + "[monitor]\nevery = 5\n").find("did you mean 'monitors'?"),
+            std::string::npos);
   // An unknown amplitude is reported as unknown, not as a missing amplitude.
   EXPECT_NE(error_of(minimal + "[[excitation]]\nstrian = 1e-6\n")
                 .find("did you mean 'excitation.0.strain'?"),
@@ -303,8 +407,8 @@ TEST(CaseReader, UnknownKeySuggestsNearest) {
 }
 
 TEST(CaseReader, UnknownKeyFarFromAllListsValidKeys) {
-  const std::string message = error_of(minimal + "[contact]\npenalty = 5e11\n");
-  EXPECT_NE(message.find("unknown key 'contact' (valid keys here: name, geometry, material"),
+  const std::string message = error_of(minimal + "[solver]\nthreads = 2\n");
+  EXPECT_NE(message.find("unknown key 'solver' (valid keys here: name, geometry, material"),
             std::string::npos)
       << message;
   EXPECT_EQ(message.rfind("case.toml:3:", 0), 0u) << message;  // where the key is
@@ -349,6 +453,24 @@ TEST(CaseReader, OverrideNewKeysAndTables) {
   EXPECT_EQ(more.sensors[1].name, "t");
   ASSERT_EQ(more.boundary_conditions.size(), 1u);
   EXPECT_EQ(more.boundary_conditions[0].type, "fixed");
+}
+
+TEST(CaseReader, OverrideCrackKeys) {
+  const std::string cracked = plate + "[[geometry.cracks]]\naperture = 5e-8\n";
+  EXPECT_EQ(parse(cracked).geometry.cracks[0].aperture, 5e-8);
+  const Case closed = parse(cracked, {"geometry.cracks.0.aperture=0"});
+  EXPECT_EQ(closed.geometry.cracks[0].aperture, 0.0);
+  EXPECT_FALSE(parse(cracked, {"geometry.cracks.0.enabled=false"}).geometry.cracks[0].enabled);
+  EXPECT_EQ(parse(cracked, {"geometry.cracks.0.center.1=20e-3"}).geometry.cracks[0].center[1],
+            20e-3);
+  // A crack added to a case without one, with the defaults for its other keys.
+  const Case added = parse(plate, {"geometry.cracks.0.angle=30"});
+  ASSERT_EQ(added.geometry.cracks.size(), 1u);
+  EXPECT_EQ(added.geometry.cracks[0].angle, 30.0);
+  EXPECT_EQ(added.geometry.cracks[0].length, CrackSpec{}.length);
+  EXPECT_NE(error_of(cracked, {"geometry.cracks.0.aperture=-1e-8"})
+                .find("geometry.cracks.0.aperture: must be >= 0"),
+            std::string::npos);
 }
 
 TEST(CaseReader, OverrideStringValue) {
@@ -453,6 +575,35 @@ energy_every = 10
   std::string auto_first;
   const Case c = parse(minimal, {}, &auto_first);
   expect_same(c, parse(auto_first));
+}
+
+TEST(CaseReader, ResolvedRoundTripsCracksContactAndMonitors) {
+  const std::string text = minimal + R"(
+[[geometry.cracks]]
+name = "a"
+center = [1e-3, 2e-3]
+length = 0.3333333333333333e-3
+angle = -30
+aperture = 5e-11
+tip_taper = 0
+enabled = false
+[[geometry.cracks]]
+name = "b"
+[contact]
+surfaces = "all"
+skin = 1e-6
+[monitors]
+crack_pairs = 3
+)";
+  std::string first;
+  const Case a = parse(text, {}, &first);
+  std::string second;
+  const Case b = parse(first, {}, &second);
+  expect_same(a, b);
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(b.geometry.cracks[0].length, 0.3333333333333333e-3);
+  EXPECT_FALSE(b.geometry.cracks[0].enabled);
+  EXPECT_NE(first.find("[[geometry.cracks]]"), std::string::npos) << first;
 }
 
 TEST(TomlWriter, FormatsNumbersShortestAndExact) {

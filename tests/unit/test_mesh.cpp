@@ -295,7 +295,10 @@ TEST(BuildMesh, ImportsRelativeToTheCaseFolder) {
   c.base_dir = data_dir;
   c.geometry.mesh = "two_regions.msh";
   const Mesh m = build_mesh(c);
-  EXPECT_EQ(m.node_count(), 6u);
+  // Its curve crack:mid runs from the bottom to the top, so build_mesh
+  // splits it and duplicates both of its nodes (test_cracks.cpp).
+  EXPECT_EQ(m.node_count(), 8u);
+  EXPECT_EQ(m.cracks.size(), 1u);
   for (std::size_t e = 0; e < m.element_count(); ++e) EXPECT_GT(signed_area(m, e), 0);
   c.geometry.mesh = "missing.msh";
   expect_input_error([&] { build_mesh(c); }, "missing.msh");

@@ -32,7 +32,8 @@ double extent(const Mesh& mesh, int comp) {
 
 BoundaryConditions::BoundaryConditions(const Case& c, const Mesh& mesh) {
   std::map<int32_t, int32_t> prescribed;  // dof -> waveform index (-1 = support)
-  std::map<int32_t, std::pair<double, double>> loads;  // dof -> (force, ramp)
+  // (dof, ramp time) -> force: tractions with different ramps stay apart.
+  std::map<std::pair<int32_t, double>, double> loads;
   for (std::size_t i = 0; i < c.boundary_conditions.size(); ++i) {
     const auto& bc = c.boundary_conditions[i];
     const std::string key = "boundary_conditions." + std::to_string(i);
@@ -48,9 +49,7 @@ BoundaryConditions::BoundaryConditions(const Case& c, const Mesh& mesh) {
         const double l = std::hypot(mesh.x[e[1]] - mesh.x[e[0]], mesh.y[e[1]] - mesh.y[e[0]]);
         for (int32_t n : e)
           for (int comp = 0; comp < 2; ++comp) {
-            auto& [force, ramp] = loads[2 * n + comp];
-            force += 0.5 * l * bc.traction[comp];
-            ramp = bc.ramp_time;
+            loads[{2 * n + comp, bc.ramp_time}] += 0.5 * l * bc.traction[comp];
           }
       }
     }
@@ -68,11 +67,12 @@ BoundaryConditions::BoundaryConditions(const Case& c, const Mesh& mesh) {
     dofs_.push_back(dof);
     dof_waveform_.push_back(w);
   }
-  for (const auto& [dof, load] : loads) {
-    if (load.first == 0.0 || prescribed.count(dof)) continue;
+  for (const auto& [key, force] : loads) {
+    const auto [dof, ramp] = key;
+    if (force == 0.0 || prescribed.count(dof)) continue;
     loaded_dofs_.push_back(dof);
-    load_.push_back(load.first);
-    load_ramp_.push_back(load.second);
+    load_.push_back(force);
+    load_ramp_.push_back(ramp);
   }
 }
 

@@ -36,7 +36,8 @@ class BoundaryConditions {
 
   /// Prescribed degrees of freedom (2 node + component), sorted.
   const std::vector<int32_t>& prescribed_dofs() const { return dofs_; }
-  /// Degrees of freedom that carry a traction load, sorted.
+  /// Degrees of freedom that carry a traction load, sorted; a dof appears
+  /// once per distinct ramp time.
   const std::vector<int32_t>& loaded_dofs() const { return loaded_dofs_; }
   /// Waveforms of the excitations, in case order.
   const std::vector<Waveform>& waveforms() const { return waveforms_; }
@@ -49,8 +50,8 @@ class BoundaryConditions {
   std::vector<int32_t> dof_waveform_;  ///< per prescribed dof: waveform index, -1 = zero
   std::vector<Waveform> waveforms_;
   std::vector<double> waveform_values_;  ///< scratch: each waveform at the current t
-  std::vector<int32_t> loaded_dofs_;   ///< dofs with a traction load
-  std::vector<double> load_;           ///< full-amplitude nodal force per loaded dof [N/m]
+  std::vector<int32_t> loaded_dofs_;   ///< dof of each traction load
+  std::vector<double> load_;           ///< its full-amplitude nodal force [N/m]
   std::vector<double> load_ramp_;      ///< its ramp time [s], 0 = constant
 };
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/write_all.hpp"
 
 namespace fdem {
 
@@ -15,17 +16,11 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError("cannot create '" + tmp + "': " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw OutputError("cannot write '" + path + "': " + why);
-    }
-    done += std::size_t(n);
+  const std::string failure = write_all(fd, content);
+  if (!failure.empty()) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw OutputError("cannot write '" + path + "': " + failure);
   }
   const bool synced = ::fsync(fd) == 0;
   const std::string why = std::strerror(errno);

@@ -9,12 +9,40 @@
 
 namespace fdem {
 
+/// `[[geometry.cracks]]`: a straight crack segment embedded in the plate
+/// mesh and split (SPEC 1.6).
+struct CrackSpec {
+  std::string name = "crack";                 ///< [A-Za-z0-9_-]+, unique
+  std::array<double, 2> center = {12.5e-3, 25e-3};  ///< reference centre [m]
+  double length = 16.6667e-3;                 ///< [m], > 0
+  double angle = 0.0;                         ///< degrees, counter-clockwise from +x
+  double aperture = 0.0;                      ///< a [m], >= 0
+  double tip_taper = 1e-3;                    ///< taper length at interior tips [m]
+  bool enabled = true;                        ///< false: embedded in the mesh, not split
+};
+
 /// `[geometry]`: a rectangular plate meshed by Gmsh, or an imported mesh.
 struct GeometrySpec {
   double width = 25e-3;       ///< plate width along x [m]
   double height = 50e-3;      ///< plate height along y [m]
   double mesh_size = 0.48e-3; ///< Gmsh target element size [m]
   std::string mesh;           ///< path of a Gmsh .msh file; empty = plate
+  std::vector<CrackSpec> cracks;  ///< plate cracks (an imported mesh names its own)
+};
+
+/// `[contact]`: penalty contact with Coulomb friction (SPEC 1.5).
+struct ContactSpec {
+  double penalty = 500e9;     ///< E_p [Pa], > 0
+  double friction = 1.0;      ///< mu [-], >= 0
+  int points_per_edge = 3;    ///< n_t target points per boundary edge, >= 1
+  std::string surfaces = "cracks";  ///< "cracks" (crack faces) or "all" (every boundary)
+  double skin = 0.0;          ///< Verlet buffer [m]; 0 = 0.1 of the smallest element size
+};
+
+/// `[monitors]`: crack monitor pairs (SPEC 1.6).
+struct MonitorSpec {
+  int crack_pairs = 15;  ///< pairs per crack, >= 1
+  int every = 50;        ///< steps between rows of crack_<name>.csv, >= 1
 };
 
 /// `[material]`: the bulk material.
@@ -99,6 +127,8 @@ struct Case {
   TimeSpec time;
   std::vector<SensorSpec> sensors;
   OutputSpec output;
+  ContactSpec contact;
+  MonitorSpec monitors;
 };
 
 /// Reads a case file, applies `--set key.path=value` overrides in order, and

@@ -18,13 +18,43 @@ namespace {
 
 // ---- reading: types and defaults ------------------------------------------
 
+CrackSpec read_crack(TomlReader r) {
+  CrackSpec k;
+  k.name = r.string("name", k.name);
+  k.center = r.numbers("center", k.center);
+  k.length = r.number("length", k.length);
+  k.angle = r.number("angle", k.angle);
+  k.aperture = r.number("aperture", k.aperture);
+  k.tip_taper = r.number("tip_taper", k.tip_taper);
+  k.enabled = r.boolean("enabled", k.enabled);
+  return k;
+}
+
+template <typename Spec>
+std::vector<Spec> read_each(std::vector<TomlReader> readers, Spec (*read)(TomlReader)) {
+  std::vector<Spec> specs;
+  for (TomlReader& r : readers) specs.push_back(read(std::move(r)));
+  return specs;
+}
+
 GeometrySpec read_geometry(TomlReader r) {
   GeometrySpec g;
   g.width = r.number("width", g.width);
   g.height = r.number("height", g.height);
   g.mesh_size = r.number("mesh_size", g.mesh_size);
   g.mesh = r.string("mesh", g.mesh);
+  g.cracks = read_each(r.tables("cracks"), read_crack);
   return g;
+}
+
+ContactSpec read_contact(TomlReader r) {
+  ContactSpec k;
+  k.penalty = r.number("penalty", k.penalty);
+  k.friction = r.number("friction", k.friction);
+  k.points_per_edge = r.integer("points_per_edge", k.points_per_edge);
+  k.surfaces = r.string("surfaces", k.surfaces);
+  k.skin = r.number("skin", k.skin);
+  return k;
 }
 
 MaterialSpec read_material(TomlReader r) {
@@ -102,11 +132,11 @@ BodyForceSpec read_body_force(TomlReader r) {
   return b;
 }
 
-template <typename Spec>
-std::vector<Spec> read_each(std::vector<TomlReader> readers, Spec (*read)(TomlReader)) {
-  std::vector<Spec> specs;
-  for (TomlReader& r : readers) specs.push_back(read(std::move(r)));
-  return specs;
+MonitorSpec read_monitors(TomlReader r) {
+  MonitorSpec m;
+  m.crack_pairs = r.integer("crack_pairs", m.crack_pairs);
+  m.every = r.integer("every", m.every);
+  return m;
 }
 
 Case read_tables(TomlReader& r, const std::string& default_name) {
@@ -114,12 +144,14 @@ Case read_tables(TomlReader& r, const std::string& default_name) {
   c.name = r.string("name", default_name);
   c.geometry = read_geometry(r.table("geometry"));
   c.material = read_material(r.table("material"));
+  c.contact = read_contact(r.table("contact"));
   c.excitation = read_each(r.tables("excitation"), read_excitation);
   c.boundary_conditions = read_each(r.tables("boundary_conditions"), read_boundary_condition);
   c.initial_velocity = read_each(r.tables("initial_velocity"), read_initial_velocity);
   c.body_force = read_body_force(r.table("body_force"));
   c.time = read_time(r.table("time"));
   c.sensors = read_each(r.tables("sensors"), read_sensor);
+  c.monitors = read_monitors(r.table("monitors"));
   c.output = read_output(r.table("output"));
   return c;
 }
@@ -197,6 +229,16 @@ void check_excitation(const ExcitationSpec& e, const std::string& p, const Check
   k.non_negative(p + "ramp_time", e.ramp_time);
 }
 
+void check_crack(const CrackSpec& crack, const std::string& p, const Checker& k) {
+  k.require(is_name(crack.name, "_-"), p + "name",
+            "\"" + crack.name +
+                "\" must be letters, digits, '_' and '-' (it names crack_<name>.csv and the "
+                "boundaries crack:<name>:lower and crack:<name>:upper)");
+  k.positive(p + "length", crack.length);
+  k.non_negative(p + "aperture", crack.aperture);
+  k.non_negative(p + "tip_taper", crack.tip_taper);
+}
+
 void check(const Case& c, const Checker& k) {
   k.require(is_name(c.name, "_-.") && c.name[0] != '.', "name",
             "\"" + c.name +
@@ -206,6 +248,17 @@ void check(const Case& c, const Checker& k) {
   k.positive("geometry.width", c.geometry.width);
   k.positive("geometry.height", c.geometry.height);
   k.positive("geometry.mesh_size", c.geometry.mesh_size);
+  k.require(c.geometry.mesh.empty() || c.geometry.cracks.empty(), "geometry.cracks",
+            "cannot be combined with geometry.mesh: an imported mesh names its cracks as "
+            "physical curves \"crack:<name>\"");
+  std::set<std::string> crack_names;
+  for (std::size_t i = 0; i < c.geometry.cracks.size(); ++i) {
+    const CrackSpec& crack = c.geometry.cracks[i];
+    const std::string p = index_path("geometry.cracks", i);
+    check_crack(crack, p, k);
+    k.require(crack_names.insert(crack.name).second, p + "name",
+              "\"" + crack.name + "\" is the name of an earlier crack");
+  }
 
   const MaterialSpec& m = c.material;
   k.one_of("material.law", m.law, {"munjiza", "linear"});
@@ -216,6 +269,12 @@ void check(const Case& c, const Checker& k) {
             "must be > -1 and < 0.5, got " + format_toml_number(m.poisson_ratio));
   k.non_negative("material.viscous_damping", m.viscous_damping);
   k.non_negative("material.mass_damping", m.mass_damping);
+
+  k.positive("contact.penalty", c.contact.penalty);
+  k.non_negative("contact.friction", c.contact.friction);
+  k.at_least("contact.points_per_edge", c.contact.points_per_edge, 1);
+  k.one_of("contact.surfaces", c.contact.surfaces, {"cracks", "all"});
+  k.non_negative("contact.skin", c.contact.skin);
 
   for (std::size_t i = 0; i < c.excitation.size(); ++i)
     check_excitation(c.excitation[i], index_path("excitation", i), k);
@@ -255,6 +314,9 @@ void check(const Case& c, const Checker& k) {
               "\"" + s.name + "\" is the name of an earlier sensor");
     k.at_least(p + "every", s.every, 1);
   }
+
+  k.at_least("monitors.crack_pairs", c.monitors.crack_pairs, 1);
+  k.at_least("monitors.every", c.monitors.every, 1);
 
   k.at_least("output.fields_every", c.output.fields_every, 0);
   k.at_least("output.energy_every", c.output.energy_every, 1);

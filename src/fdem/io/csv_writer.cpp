@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/write_all.hpp"
 
 namespace fdem {
 
@@ -47,18 +48,9 @@ void CsvWriter::row(const std::vector<double>& values) {
 }
 
 void CsvWriter::flush() {
-  std::size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = std::strerror(errno);
-      buffer_.clear();
-      throw OutputError("cannot write '" + path_ + "': " + why);
-    }
-    done += std::size_t(n);
-  }
+  const std::string why = write_all(fd_, buffer_);
   buffer_.clear();
+  if (!why.empty()) throw OutputError("cannot write '" + path_ + "': " + why);
 }
 
 }  // namespace fdem

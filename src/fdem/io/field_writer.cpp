@@ -20,9 +20,14 @@ void FieldWriter::observe(const Simulation& sim) {
   std::snprintf(name, sizeof name, "fields/fields_%09zu.vtu", sim.step_index());
   sim.synchronised_velocity(velocity_);
   sim.stresses(stress_);
-  write_vtu(dir_ + "/" + name, sim.mesh(), &sim.displacement(),
-            {{"displacement", 2, &sim.displacement()}, {"velocity", 2, &velocity_}},
-            {{"stress", 3, &stress_}});
+  std::vector<VtuField> points{{"displacement", 2, &sim.displacement()},
+                               {"velocity", 2, &velocity_}};
+  if (const Contact* c = sim.contact()) {
+    in_contact_.assign(c->node_in_contact().begin(), c->node_in_contact().end());
+    points.push_back({"contact_force", 2, &c->node_force()});
+    points.push_back({"in_contact", 1, &in_contact_});
+  }
+  write_vtu(dir_ + "/" + name, sim.mesh(), &sim.displacement(), points, {{"stress", 3, &stress_}});
   series_.add(sim.time(), name);
   ++count_;
 }

@@ -9,8 +9,9 @@
 namespace fdem {
 
 /// Every `output.fields_every` steps writes `fields/fields_<step>.vtu` with
-/// point fields displacement [m] and velocity [m/s], and the cell field
-/// stress (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
+/// point fields displacement [m], velocity [m/s] and, with contact,
+/// contact_force [N/m] and in_contact (0/1), and the cell field stress
+/// (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
 class FieldWriter : public StepObserver {
  public:
   /// `output_dir` must exist; the `fields` folder is created.
@@ -24,7 +25,7 @@ class FieldWriter : public StepObserver {
   std::size_t every_;
   PvdSeries series_;
   std::size_t count_ = 0;
-  std::vector<double> velocity_, stress_;
+  std::vector<double> velocity_, stress_, in_contact_;
 };
 
 }  // namespace fdem

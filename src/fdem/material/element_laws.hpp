@@ -7,21 +7,26 @@
 
 namespace fdem {
 
-/// Kinematics of one element. H = [u1 - u0, u2 - u0] F0^{-1} is the
-/// displacement gradient, formed from displacements so no digits cancel at
-/// strains of 1e-8 (SPEC 1.2 precision note); Hd = [v1 - v0, v2 - v0] F0^{-1}
-/// is its rate dF/dt.
-struct Kinematics {
-  double h00, h01, h10, h11;  ///< H, row-major
-  double d00, d01, d10, d11;  ///< dF/dt, row-major [1/s]
+/// Kinematics of one element, or of a batch of elements when T is a SIMD
+/// vector of doubles. H = [u1 - u0, u2 - u0] F0^{-1} is the displacement
+/// gradient, formed from displacements so no digits cancel at strains of
+/// 1e-8 (SPEC 1.2 precision note); [v1 - v0, v2 - v0] F0^{-1} is its rate
+/// dF/dt.
+template <class T>
+struct KinematicsOf {
+  T h00, h01, h10, h11;  ///< H, row-major
+  T d00, d01, d10, d11;  ///< dF/dt, row-major [1/s]
 };
+using Kinematics = KinematicsOf<double>;
 
 /// Symmetric 2D Cauchy stress [Pa], and D:D [1/s^2] of the rate of
 /// deformation when the law computes damping (else 0).
-struct Stress2 {
-  double xx, yy, xy;
-  double dd = 0;
+template <class T>
+struct StressOf {
+  T xx, yy, xy;
+  T dd;
 };
+using Stress2 = StressOf<double>;
 
 /// t - log(1 + t), accurate for small |t|: the direct difference would lose
 /// every digit at t = 1e-8, so a Taylor series is used below |t| < 1e-3
@@ -39,30 +44,31 @@ struct MunjizaLaw {
   static constexpr bool current_normals = true;
 
   /// J = det F [-].
-  static double jacobian(const Kinematics& k) {
+  template <class T>
+  static T jacobian(const KinematicsOf<T>& k) {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
   /// Cauchy stress; with damping, adds eta D with D = sym(dF/dt F^{-1}) and
   /// reports D:D.
-  template <bool with_damping>
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c) {
-    const double t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
-    const double inv_j = 1.0 / (1.0 + t);
-    const double exx = k.h00 + 0.5 * (k.h00 * k.h00 + k.h01 * k.h01);
-    const double eyy = k.h11 + 0.5 * (k.h10 * k.h10 + k.h11 * k.h11);
-    const double exy = 0.5 * (k.h01 + k.h10) + 0.5 * (k.h00 * k.h10 + k.h01 * k.h11);
+  template <bool with_damping, class T>
+  static StressOf<T> stress(const KinematicsOf<T>& k, const ElasticConstants& c) {
+    const T t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
+    const T inv_j = 1.0 / (1.0 + t);
+    const T exx = k.h00 + 0.5 * (k.h00 * k.h00 + k.h01 * k.h01);
+    const T eyy = k.h11 + 0.5 * (k.h10 * k.h10 + k.h11 * k.h11);
+    const T exy = 0.5 * (k.h01 + k.h10) + 0.5 * (k.h00 * k.h10 + k.h01 * k.h11);
     // (J - 1/J) = (J^2 - 1)/J with J^2 - 1 = t (2 + t): no cancellation.
-    const double vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
-    const double two_mu_j = 2.0 * c.mu * inv_j;
-    Stress2 s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy, 0.0};
+    const T vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
+    const T two_mu_j = 2.0 * c.mu * inv_j;
+    StressOf<T> s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy, T{}};
     if constexpr (with_damping) {
       // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
-      const double f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
-      const double f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
-      const double lxx = k.d00 * f00 + k.d01 * f10;
-      const double lyy = k.d10 * f01 + k.d11 * f11;
-      const double lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
+      const T f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
+      const T f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
+      const T lxx = k.d00 * f00 + k.d01 * f10;
+      const T lyy = k.d10 * f01 + k.d11 * f11;
+      const T lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
       s.dd = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;
       s.xx += c.eta * lxx;
       s.yy += c.eta * lyy;
@@ -93,18 +99,19 @@ struct MunjizaLaw {
 struct LinearLaw {
   static constexpr bool current_normals = false;
 
-  static double jacobian(const Kinematics& k) {
+  template <class T>
+  static T jacobian(const KinematicsOf<T>& k) {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
   /// Hooke stress; with damping, adds eta D and reports D:D.
-  template <bool with_damping>
-  static Stress2 stress(const Kinematics& k, const ElasticConstants& c) {
-    const double exy = 0.5 * (k.h01 + k.h10);
-    const double vol = c.lambda * (k.h00 + k.h11);
-    Stress2 s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy, 0.0};
+  template <bool with_damping, class T>
+  static StressOf<T> stress(const KinematicsOf<T>& k, const ElasticConstants& c) {
+    const T exy = 0.5 * (k.h01 + k.h10);
+    const T vol = c.lambda * (k.h00 + k.h11);
+    StressOf<T> s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy, T{}};
     if constexpr (with_damping) {
-      const double dxy = 0.5 * (k.d01 + k.d10);
+      const T dxy = 0.5 * (k.d01 + k.d10);
       s.dd = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
       s.xx += c.eta * k.d00;
       s.yy += c.eta * k.d11;

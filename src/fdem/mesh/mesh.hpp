@@ -15,6 +15,23 @@ struct Boundary {
   std::vector<int32_t> nodes;                 ///< sorted, unique node indices
 };
 
+/// A split crack: its two faces as node pairs, and its frame (SPEC 1.6).
+/// The faces are also boundaries "crack:<name>:lower" and
+/// "crack:<name>:upper" of the mesh.
+struct CrackFaces {
+  std::string name;
+  std::array<double, 2> tangent{1.0, 0.0};  ///< unit t, +x for angle 0
+  std::array<double, 2> normal{0.0, 1.0};   ///< unit n, from the lower to the upper face
+  std::array<double, 2> center{0.0, 0.0};   ///< reference centre, before the offset [m]
+  /// (lower node, upper node) along the crack, ordered by `position`; a tip
+  /// node that stays shared appears as (tip, tip).
+  std::vector<std::array<int32_t, 2>> pairs;
+  std::vector<double> position;  ///< signed distance of each pair from `center` along t [m]
+  double uniform_begin = 0;      ///< the aperture is uniform for positions in
+  double uniform_end = 0;        ///< [uniform_begin, uniform_end] [m]
+  double aperture = 0;           ///< a [m]
+};
+
 /// A 2D mesh of three-node triangles in the reference configuration.
 /// Invariants after `check_and_orient`: every triangle is counter-clockwise
 /// with positive area, and every node belongs to at least one triangle.
@@ -25,6 +42,7 @@ struct Mesh {
   std::vector<int64_t> triangle_ids;  ///< source id of each triangle (Gmsh tag)
   std::map<std::string, Boundary> boundaries;  ///< by name (bottom, top, ...)
   std::map<std::string, std::vector<int32_t>> regions;  ///< element indices
+  std::vector<CrackFaces> cracks;  ///< split cracks, in case order
 
   std::size_t node_count() const { return x.size(); }
   std::size_t element_count() const { return triangles.size(); }

@@ -1,24 +1,76 @@
-/// \file build_mesh: the mesh a case asks for, oriented and checked.
+/// \file build_mesh: the mesh a case asks for, with its cracks split and
+/// opened, oriented and checked.
 #include "fdem/mesh/mesh_builder.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
+#include "fdem/core/error.hpp"
 #include "fdem/mesh/bodies.hpp"
+#include "fdem/mesh/crack_aperture.hpp"
+#include "fdem/mesh/crack_geometry.hpp"
+#include "fdem/mesh/crack_split.hpp"
 
 namespace fdem {
 
-Mesh build_mesh(const Case& c) {
-  if (c.geometry.mesh.empty()) {
-    Mesh mesh = mesh_plate(c.geometry);
-    check_and_orient(mesh, "plate");
-    add_body_regions(mesh);
-    return mesh;
+namespace {
+
+/// The plate with every crack embedded: the enabled ones split and opened,
+/// the curves of the others dropped, since they are no boundary.
+Mesh plate_with_cracks(const GeometrySpec& g) {
+  Mesh mesh = mesh_plate(g);
+  check_and_orient(mesh, "plate");
+  for (std::size_t i = 0; i < g.cracks.size(); ++i) {
+    const CrackSpec& crack = g.cracks[i];
+    if (!crack.enabled) {
+      mesh.boundaries.erase("crack:" + crack.name);
+      continue;
+    }
+    const std::string key = "geometry.cracks." + std::to_string(i);
+    split_crack(mesh,
+                {crack.name, crack.center, crack_tangent(crack), crack.tip_taper, crack.aperture},
+                key);
+    open_crack(mesh, mesh.cracks.back(), key);
   }
-  std::filesystem::path path(c.geometry.mesh);
-  if (path.is_relative() && !c.base_dir.empty()) path = std::filesystem::path(c.base_dir) / path;
-  const std::string file = path.lexically_normal().string();
+  return mesh;
+}
+
+/// An imported mesh with each curve "crack:<name>" split, closed. A name
+/// with a ':' (the faces "crack:<name>:lower" and ":upper" of a mesh fdem
+/// wrote) is kept as a boundary.
+Mesh imported_with_cracks(const std::string& file) {
   Mesh mesh = import_msh(file);
   check_and_orient(mesh, file);
+  std::vector<CrackCut> cuts;
+  for (const auto& entry : mesh.boundaries) {
+    if (entry.first.rfind("crack:", 0) != 0) continue;
+    const std::string name = entry.first.substr(6);
+    if (name.find(':') != std::string::npos) continue;
+    const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+      return std::isalnum(c) || c == '_' || c == '-';
+    });
+    if (!valid)
+      throw InputError(file + ": curve '" + entry.first +
+                       "': a crack name must be letters, digits, '_' and '-'");
+    cuts.push_back(cut_of_curve(mesh, name, file));
+  }
+  for (const CrackCut& cut : cuts)
+    split_crack(mesh, cut, file + ": curve 'crack:" + cut.name + "'");
+  return mesh;
+}
+
+}  // namespace
+
+Mesh build_mesh(const Case& c) {
+  Mesh mesh;
+  if (c.geometry.mesh.empty()) {
+    mesh = plate_with_cracks(c.geometry);
+  } else {
+    std::filesystem::path path(c.geometry.mesh);
+    if (path.is_relative() && !c.base_dir.empty()) path = std::filesystem::path(c.base_dir) / path;
+    mesh = imported_with_cracks(path.lexically_normal().string());
+  }
   add_body_regions(mesh);
   return mesh;
 }

@@ -8,8 +8,14 @@
 namespace fdem {
 
 /// Meshes the rectangle [0, width] x [0, height] with Gmsh (C++ API) at
-/// `mesh_size`. Boundaries are named bottom, top, left and right; the
-/// region "plate" holds every element. Throws InputError on bad sizes.
+/// `mesh_size`, with each of `geometry.cracks` (enabled or not, whatever its
+/// aperture) embedded as the boundary "crack:<name>": mesh edges follow the
+/// crack, clipped to the plate (clip_cracks), and its ends are nodes. The
+/// mesh is not split. Boundaries are named bottom, top, left and right (a
+/// side that a crack reaches is still one boundary); the region "plate"
+/// holds every element. Without cracks the mesh is that of the plain
+/// rectangle. Throws InputError on bad sizes and bad cracks (naming
+/// "geometry.cracks.<i>").
 Mesh mesh_plate(const GeometrySpec& geometry);
 
 /// Imports a Gmsh .msh file (any format version Gmsh 4.8 reads). Physical
@@ -26,8 +32,14 @@ Mesh import_msh(const std::string& path);
 void write_msh(const Mesh& mesh, const std::string& path);
 
 /// The mesh of a case: `geometry.mesh` (relative to the case file's folder)
-/// when given, else the plate. The result is oriented and checked, and its
-/// connected pieces are regions body0, body1, ... (add_body_regions).
+/// when given, else the plate. Cracks are split (split_crack): on the plate
+/// each enabled crack, then opened to its aperture (open_crack), while the
+/// curve of a disabled one is dropped; in an imported mesh every curve
+/// "crack:<name>" (straight; <name> letters, digits, '_', '-'), closed. The
+/// result is oriented and checked, mesh.cracks lists the split cracks in
+/// case order (imported: by name), and the connected pieces are regions
+/// body0, body1, ... (add_body_regions), so a crack across the whole plate
+/// gives two bodies.
 Mesh build_mesh(const Case& c);
 
 }  // namespace fdem

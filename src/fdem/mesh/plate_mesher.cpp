@@ -1,12 +1,15 @@
-/// \file mesh_plate: the rectangular plate, meshed by Gmsh's built-in
-/// (geo) kernel and default 2D algorithm.
+/// \file mesh_plate: the rectangular plate with its cracks embedded, meshed
+/// by Gmsh's built-in (geo) kernel and default 2D algorithm.
 #include <gmsh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "fdem/core/error.hpp"
+#include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/mesh/gmsh_session.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 
@@ -43,32 +46,69 @@ void check_plate(const GeometrySpec& g) {
 }
 
 /// Builds the rectangle [0, width] x [0, height] in the geo kernel, with
-/// element size `mesh_size` at its corners, and names its sides (physical
-/// curves bottom, right, top, left) and its surface (physical surface
-/// "plate"). The model is synchronised on return. Crack curves are to be
-/// added after this, embedded in `surface` with gmsh::model::mesh::embed,
-/// before the mesh is generated.
-PlateEntities add_plate_geometry(const GeometrySpec& g) {
+/// element size `mesh_size` at its points, names its sides (physical curves
+/// bottom, right, top, left) and its surface (physical surface "plate"),
+/// and embeds each crack segment in the surface as a line named
+/// "crack:<name>", so that mesh edges follow it and its ends are nodes. A
+/// crack end on the outline is a point of its side, which is then made of
+/// two curves that keep the side's name. Without cracks the calls are those
+/// of the plain rectangle, so its mesh does not change. The model is
+/// synchronised on return.
+PlateEntities add_plate_geometry(const GeometrySpec& g, const std::vector<CrackSegment>& cracks) {
   namespace geo = gmsh::model::geo;
   const double w = g.width, h = g.height, s = g.mesh_size;
-  const int p0 = geo::addPoint(0, 0, 0, s);
-  const int p1 = geo::addPoint(w, 0, 0, s);
-  const int p2 = geo::addPoint(w, h, 0, s);
-  const int p3 = geo::addPoint(0, h, 0, s);
-  const int bottom = geo::addLine(p0, p1);
-  const int right = geo::addLine(p1, p2);
-  const int top = geo::addLine(p2, p3);
-  const int left = geo::addLine(p3, p0);
-  const int loop = geo::addCurveLoop({bottom, right, top, left});
-  PlateEntities plate;
-  plate.surface = geo::addPlaneSurface({loop});
-  geo::synchronize();
+  const std::array<std::array<double, 2>, 4> corners = {{{0, 0}, {w, 0}, {w, h}, {0, h}}};
+  // The points of each side (bottom, right, top, left, counter-clockwise)
+  // as (distance from its first corner, point tag).
+  std::array<std::vector<std::pair<double, int>>, 4> side_points;
+  std::array<int, 4> corner_tags{};
+  for (int k = 0; k < 4; ++k) corner_tags[k] = geo::addPoint(corners[k][0], corners[k][1], 0, s);
+  for (int k = 0; k < 4; ++k)
+    side_points[k] = {{0.0, corner_tags[k]}, {k % 2 ? h : w, corner_tags[(k + 1) % 4]}};
 
-  const std::pair<int, const char*> sides[] = {
-      {bottom, "bottom"}, {right, "right"}, {top, "top"}, {left, "left"}};
-  for (const auto& [curve, name] : sides)
-    gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, {curve}), name);
+  std::vector<std::array<int, 2>> crack_points;
+  for (const CrackSegment& crack : cracks) {
+    auto& tags = crack_points.emplace_back();
+    for (int e = 0; e < 2; ++e) {
+      const auto [x, y] = crack.ends[e].point;
+      const auto corner = std::find(corners.begin(), corners.end(), crack.ends[e].point);
+      if (corner != corners.end()) {
+        tags[e] = corner_tags[corner - corners.begin()];
+        continue;
+      }
+      tags[e] = geo::addPoint(x, y, 0, s);
+      if (!crack.ends[e].on_boundary) continue;
+      // Ends on the outline lie exactly on a side (clip_cracks snaps them).
+      const int side = y == 0 ? 0 : x == w ? 1 : y == h ? 2 : 3;
+      const double along[4] = {x, y, w - x, h - y};
+      side_points[side].push_back({along[side], tags[e]});
+    }
+  }
+
+  std::array<std::vector<int>, 4> side_curves;
+  std::vector<int> loop;
+  for (int k = 0; k < 4; ++k) {
+    auto& points = side_points[k];
+    std::sort(points.begin(), points.end());
+    for (std::size_t p = 0; p + 1 < points.size(); ++p)
+      loop.push_back(
+          side_curves[k].emplace_back(geo::addLine(points[p].second, points[p + 1].second)));
+  }
+  PlateEntities plate;
+  plate.surface = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+  std::vector<int> crack_curves;
+  for (const auto& [begin, end] : crack_points) crack_curves.push_back(geo::addLine(begin, end));
+  geo::synchronize();
+  if (!crack_curves.empty()) gmsh::model::mesh::embed(1, crack_curves, 2, plate.surface);
+
+  const char* side_names[4] = {"bottom", "right", "top", "left"};
+  for (int k = 0; k < 4; ++k)
+    gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, side_curves[k]),
+                                 side_names[k]);
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {plate.surface}), "plate");
+  for (std::size_t i = 0; i < cracks.size(); ++i)
+    gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, {crack_curves[i]}),
+                                 "crack:" + g.cracks[i].name);
   return plate;
 }
 
@@ -76,10 +116,11 @@ PlateEntities add_plate_geometry(const GeometrySpec& g) {
 
 Mesh mesh_plate(const GeometrySpec& geometry) {
   check_plate(geometry);
+  const std::vector<CrackSegment> cracks = clip_cracks(geometry);
   try {
     GmshSession session;
     gmsh::model::add("plate");
-    add_plate_geometry(geometry);
+    add_plate_geometry(geometry, cracks);
     gmsh::model::mesh::generate(2);
     return read_gmsh_model("plate");
   } catch (...) {

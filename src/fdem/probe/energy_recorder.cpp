@@ -12,8 +12,8 @@ void EnergyRecorder::observe(const Simulation& sim) {
   if (!sim.energy_step()) return;
   last_ = sim.energy();
   max_error_ = std::max(max_error_, last_.balance_error());
-  csv_.row({sim.time(), last_.kinetic, last_.strain, 0.0, last_.damping_dissipated, 0.0,
-            last_.external_work});
+  csv_.row({sim.time(), last_.kinetic, last_.strain, last_.contact, last_.damping_dissipated,
+            last_.friction_dissipated, last_.external_work});
 }
 
 }  // namespace fdem

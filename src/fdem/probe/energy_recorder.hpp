@@ -9,8 +9,8 @@ namespace fdem {
 
 /// Writes `t,kinetic,strain,contact,damping_dissipated,friction_dissipated,
 /// external_work` [J/m] every `output.energy_every` steps, and tracks the
-/// largest balance error. contact and friction_dissipated stay 0 until the
-/// mesh has contact surfaces.
+/// largest balance error. contact and friction_dissipated are 0 for a mesh
+/// without contact surfaces.
 class EnergyRecorder : public StepObserver {
  public:
   explicit EnergyRecorder(const std::string& path);

@@ -13,6 +13,7 @@
 #include "fdem/io/field_writer.hpp"
 #include "fdem/io/progress.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/probe/crack_monitor.hpp"
 #include "fdem/probe/energy_recorder.hpp"
 #include "fdem/probe/sensor_recorder.hpp"
 #include "fdem/solver/simulation.hpp"
@@ -30,6 +31,7 @@ struct RunState {
   std::unique_ptr<SensorRecorder> sensors;
   std::unique_ptr<EnergyRecorder> energy;
   std::unique_ptr<FieldWriter> fields;
+  std::vector<std::unique_ptr<CrackMonitor>> monitors;
   MeshStats mesh;
   bool meshed = false;
   double wall_s = 0;
@@ -44,7 +46,7 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
   if (r.meshed) {
     j["mesh"] = {{"nodes", r.mesh.nodes},
                  {"elements", r.mesh.elements},
-                 {"contact_elements", 0},
+                 {"contact_elements", r.sim && r.sim->contact() ? r.sim->contact()->element_count() : 0},
                  {"min_altitude", r.mesh.min_altitude},
                  {"min_quality", r.mesh.min_quality}};
   }
@@ -80,11 +82,28 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
                    {"balance_error_max", r.energy->max_balance_error()},
                    {"kinetic", e.kinetic},
                    {"strain", e.strain},
+                   {"contact", e.contact},
                    {"damping_dissipated", e.damping_dissipated},
+                   {"friction_dissipated", e.friction_dissipated},
                    {"external_work", e.external_work}};
+  }
+  if (!r.monitors.empty()) {
+    Json cracks = Json::object();
+    for (const auto& m : r.monitors)
+      cracks[m->name()] = {{"FN_max", m->fn_max()},
+                           {"FT_max", m->ft_max()},
+                           {"FT_over_FN_max", m->ft_over_fn_max()},
+                           {"contact_fraction", m->contact_fraction()}};
+    j["cracks"] = cracks;
   }
   if (r.fields) j["output"] = {{"fields_written", r.fields->count()}};
   return j;
+}
+
+void flush_all(RunState& r) {
+  if (r.sensors) r.sensors->flush();
+  if (r.energy) r.energy->flush();
+  for (auto& m : r.monitors) m->flush();
 }
 
 void write_summary(const std::string& dir, const Case& c, const RunState& r, bool complete,
@@ -103,6 +122,12 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv");
   sim.add_observer(r.sensors.get());
   sim.add_observer(r.energy.get());
+  for (const CrackFaces& crack : sim.mesh().cracks) {
+    r.monitors.push_back(std::make_unique<CrackMonitor>(
+        sim, crack, c.monitors.crack_pairs, c.monitors.every,
+        o.output_dir + "/crack_" + crack.name + ".csv"));
+    sim.add_observer(r.monitors.back().get());
+  }
   if (c.output.fields_every > 0) {
     r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output.fields_every);
     sim.add_observer(r.fields.get());
@@ -120,8 +145,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
     throw;
   }
   progress.finish();
-  r.sensors->flush();
-  r.energy->flush();
+  flush_all(r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -154,8 +178,7 @@ int run_case(const Case& c, const RunOptions& o) {
     // the summary incomplete. Writing may itself fail (full disk): the
     // first error is the one reported.
     try {
-      if (r.sensors) r.sensors->flush();
-      if (r.energy) r.energy->flush();
+      flush_all(r);
       write_summary(o.output_dir, c, r, false, message);
     } catch (const std::exception&) {
     }

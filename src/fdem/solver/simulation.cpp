@@ -10,7 +10,7 @@
 namespace fdem {
 
 double EnergyBalance::balance_error() const {
-  const double stored = kinetic + strain + damping_dissipated;
+  const double stored = kinetic + strain + contact + damping_dissipated + friction_dissipated;
   const double input = external_work + reference;
   return std::abs(input - stored) / std::max(std::abs(external_work) + std::abs(reference), 1e-300);
 }
@@ -41,6 +41,31 @@ std::vector<double> lumped_masses(const Mesh& mesh, double density) {
   return m;
 }
 
+/// Whether the case's contact surfaces exist in the mesh: split crack
+/// faces, or (surfaces = "all") any boundary.
+bool has_contact_surface(const Mesh& mesh, const ContactSpec& spec) {
+  if (spec.surfaces == "all") return !mesh.boundaries.empty();
+  for (const auto& [name, b] : mesh.boundaries)
+    if (name.rfind("crack:", 0) == 0 && !b.edges.empty()) return true;
+  return false;
+}
+
+/// The contact limit of SPEC 1.7. A target point is a spring of stiffness
+/// k = A E_p / H between a face node and the opposite element. A node on a
+/// face carries the points of its two face edges (2 n_t halves, n_t points
+/// in all) and is itself inside the contactor of the other direction, so
+/// at most 2 n_t k acts on it; two such nodes of mass m_min move against
+/// each other (reduced mass m_min / 2): omega_c = sqrt(4 n_t k / m_min) and
+/// the undamped central-difference limit is dt = 2 / omega_c (Belytschko,
+/// Liu & Moran 2000, sec. 6.2). It lowers dt_stable when it is the smaller.
+void limit_by_contact(StableStep& stable, double k_point, const ContactSpec& spec,
+                      const std::vector<double>& mass) {
+  const double m_min = *std::min_element(mass.begin(), mass.end());
+  const double omega = std::sqrt(4.0 * spec.points_per_edge * k_point / m_min);
+  stable.dt_contact = 2.0 / omega;
+  if (stable.dt_contact < stable.dt) stable.dt = stable.dt_contact;
+}
+
 std::string format_seconds(double s) {
   std::ostringstream o;
   o.precision(4);
@@ -57,17 +82,24 @@ Simulation::Simulation(const Case& c, Mesh mesh)
       constants_(elastic_constants(c.material)),
       law_(law_kind(c.material.law)),
       bcs_(c, mesh_),
+      contact_(has_contact_surface(mesh_, c.contact) ? std::make_unique<Contact>(mesh_, c.contact)
+                                                      : nullptr),
       stable_(stable_time_step(mesh_, constants_, c.material.mass_damping)),
       mass_damping_(c.material.mass_damping),
       gravity_(c.body_force.gravity) {
+  mass_ = lumped_masses(mesh_, constants_.density);
+  if (contact_) limit_by_contact(stable_, contact_->max_point_stiffness(), c.contact, mass_);
   if (c.time.dt) {
     dt_ = *c.time.dt;
     if (dt_ > stable_.dt && !c.time.allow_unstable) {
       std::ostringstream msg;
       msg.precision(4);
-      msg << "time.dt = " << dt_ << " s is above the stable limit " << stable_.dt
-          << " s (element " << stable_.critical_id << ", altitude " << stable_.min_altitude
-          << " m); use time.dt <= " << stable_.dt
+      msg << "time.dt = " << dt_ << " s is above the stable limit " << stable_.dt << " s (";
+      if (stable_.dt < stable_.dt_element)
+        msg << "contact penalty contact.penalty = " << c.contact.penalty << " Pa";
+      else
+        msg << "element " << stable_.critical_id << ", altitude " << stable_.min_altitude << " m";
+      msg << "); use time.dt <= " << stable_.dt
           << ", time.dt = \"auto\", or time.allow_unstable = true";
       throw InputError(msg.str());
     }
@@ -79,7 +111,6 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   total_steps_ = std::size_t(std::ceil(c.time.duration / dt_ - 1e-9));
 
   const std::size_t dofs = 2 * mesh_.node_count();
-  mass_ = lumped_masses(mesh_, constants_.density);
   inv_mass_.resize(dofs);
   for (std::size_t d = 0; d < dofs; ++d) inv_mass_[d] = 1.0 / mass_[d / 2];
   u_.assign(dofs, 0.0);
@@ -139,7 +170,14 @@ void Simulation::step() {
   if (pass.inverted) report_instability("inverted");
   lap(clock, phases_.elements);
 
-  // 2. Contact: crack faces arrive with the contact module.
+  // 2. Contact.
+  ContactPass contact;
+  if (contact_) {
+    contact = contact_->add_forces(u_.data(), v_.data(), dt_, f_.data());
+    phases_.contact_detection += contact.detection_s;
+    phases_.contact_forces += contact.forces_s;
+    clock = Clock::now();
+  }
 
   // 3. External and body forces.
   bcs_.add_tractions(t, f_.data());
@@ -151,7 +189,7 @@ void Simulation::step() {
   bcs_.apply_velocities(t + 0.5 * dt_, v_.data());
 
   // 6. Energy, probes and output at t^n.
-  account_energy(pass);
+  account_energy(pass, contact);
   lap(clock, phases_.integration);
   for (StepObserver* o : observers_) o->observe(*this);
   lap(clock, phases_.output);
@@ -195,7 +233,7 @@ void Simulation::kick() {
 // dof the external work includes the reaction R = m dv/dt + alpha m v_bar - f^n.
 // Increments are centred on t^n: the value at step n is the sum through
 // step n - 1 plus half of step n's increment.
-void Simulation::account_energy(const ElementPass& pass) {
+void Simulation::account_energy(const ElementPass& pass, const ContactPass& contact) {
   const double dt = dt_, t = time();
   double dissipated = pass.damping_power * dt;
   double work = 0;
@@ -221,8 +259,10 @@ void Simulation::account_energy(const ElementPass& pass) {
   work += bcs_.traction_power(t, v_.data(), v_prev_.data()) * dt;
 
   energy_.damping_dissipated = dissipated_ + 0.5 * dissipated;
+  energy_.friction_dissipated = friction_ + 0.5 * contact.friction_dissipated;
   energy_.external_work = work_ + 0.5 * work;
   dissipated_ += dissipated;
+  friction_ += contact.friction_dissipated;
   work_ += work;
   if (!energy_step()) return;
 
@@ -233,10 +273,12 @@ void Simulation::account_energy(const ElementPass& pass) {
   }
   energy_.kinetic = kinetic;
   energy_.strain = pass.strain_energy;
+  energy_.contact = contact.potential;
   if (step_ == 0)
-    energy_.reference = kinetic + pass.strain_energy + energy_.damping_dissipated -
+    energy_.reference = kinetic + pass.strain_energy + contact.potential +
+                        energy_.damping_dissipated + energy_.friction_dissipated -
                         energy_.external_work;
-  const double held = energy_.kinetic + energy_.strain;
+  const double held = energy_.kinetic + energy_.strain + energy_.contact;
   const double budget = std::max(energy_.reference + energy_.external_work, 0.0);
   // Physical energy can never exceed what went in; an unstable scheme grows
   // exponentially, so ten times the input is an unambiguous blow-up.

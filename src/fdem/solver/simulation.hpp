@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fdem/bc/boundary_conditions.hpp"
+#include "fdem/contact/contact.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/material/elastic_constants.hpp"
 #include "fdem/mesh/mesh.hpp"
@@ -31,12 +32,14 @@ class StepObserver {
 struct EnergyBalance {
   double kinetic = 0;             ///< sum of m v^2 / 2, v synchronised
   double strain = 0;              ///< sum of A0 W
+  double contact = 0;             ///< penalty energy of the active contact points
   double damping_dissipated = 0;  ///< eta D:D and alpha M losses so far
+  double friction_dissipated = 0; ///< Coulomb slip losses so far
   double external_work = 0;       ///< work of prescribed velocities, tractions, gravity so far
   double reference = 0;           ///< K + U + D - W at step 0 (initial energy)
 
-  /// |W + E0 - (K + U + D)| / max(|W| + |E0|, tiny): SPEC 3.3 with the
-  /// initial energy E0 counted as input.
+  /// |W + E0 - (K + U + Uc + D + D_fric)| / max(|W| + |E0|, tiny): SPEC 3.3
+  /// with the initial energy E0 counted as input.
   double balance_error() const;
 };
 
@@ -59,7 +62,7 @@ class Simulation {
 
   /// Advances one step, t^n -> t^{n+1}:
   ///   1. internal forces f^n from u^n and v^{n-1/2};
-  ///   2. contact (none yet);
+  ///   2. contact: broad phase when the skin is exceeded, then narrow phase;
   ///   3. external and body forces at t^n;
   ///   4. kick: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping centred);
   ///   5. boundary velocities: prescribed components take v(t^{n+1/2});
@@ -103,6 +106,8 @@ class Simulation {
   const std::vector<double>& masses() const { return mass_; }
   /// The energy balance; complete on steps where energy_step() is true.
   const EnergyBalance& energy() const { return energy_; }
+  /// The contact model; null when the mesh has no contact surface.
+  const Contact* contact() const { return contact_.get(); }
   /// Whether this step evaluates the strain energy.
   bool energy_step() const { return step_ % std::size_t(case_.output.energy_every) == 0; }
   const PhaseTimes& phases() const { return phases_; }
@@ -110,7 +115,7 @@ class Simulation {
  private:
   void initial_velocities();
   void kick();
-  void account_energy(const ElementPass& pass);
+  void account_energy(const ElementPass& pass, const ContactPass& contact);
   [[noreturn]] void report_instability(const char* what) const;
 
   Case case_;
@@ -119,6 +124,7 @@ class Simulation {
   ElasticConstants constants_;
   LawKind law_;
   BoundaryConditions bcs_;
+  std::unique_ptr<Contact> contact_;
   StableStep stable_;
   double dt_ = 0;
   std::size_t total_steps_ = 0;
@@ -134,7 +140,7 @@ class Simulation {
   std::array<double, 2> gravity_{};
 
   EnergyBalance energy_;
-  double dissipated_ = 0, work_ = 0;  ///< accumulated through the previous step
+  double dissipated_ = 0, friction_ = 0, work_ = 0;  ///< accumulated through the previous step
   PhaseTimes phases_;
   std::vector<StepObserver*> observers_;
 };

@@ -7,9 +7,12 @@
 
 namespace fdem {
 
-/// The element limit of the central-difference step.
+/// The stable central-difference step: the element limit, and the contact
+/// limit where the mesh has contact surfaces.
 struct StableStep {
   double dt = 0;             ///< stable estimate, before time.safety [s]
+  double dt_element = 0;     ///< the element limit [s]
+  double dt_contact = 0;     ///< the contact limit [s]; 0 without contact
   double min_altitude = 0;   ///< smallest altitude h_min [m]
   int64_t critical_id = -1;  ///< source id of the element with h_min
   double omega_max = 0;      ///< highest frequency bound 2 c_p / h_min [rad/s]

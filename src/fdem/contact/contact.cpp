@@ -1,0 +1,111 @@
+#include "fdem/contact/contact.hpp"
+
+#include <chrono>
+
+#include "fdem/contact/broad_phase.hpp"
+#include "fdem/contact/discrete_elements.hpp"
+#include "fdem/contact/narrow_phase.hpp"
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+namespace {
+
+const ContactSpec& checked(const ContactSpec& s) {
+  if (!(s.penalty > 0)) throw InputError("contact.penalty: expected a number > 0 [Pa]");
+  if (!(s.friction >= 0)) throw InputError("contact.friction: expected a number >= 0");
+  if (s.points_per_edge < 1) throw InputError("contact.points_per_edge: expected an integer >= 1");
+  if (!(s.skin >= 0)) throw InputError("contact.skin: expected a number >= 0 [m]");
+  return s;
+}
+
+/// SPEC 3.2: skin = 0 means 0.1 of the smallest element size, here the
+/// smallest altitude of a discrete element (the only elements the search
+/// sees). Without discrete elements any positive value will do.
+double skin_of(const ContactSpec& s, const DiscreteElements& d) {
+  if (s.skin > 0) return s.skin;
+  return d.min_height > 0 ? 0.1 * d.min_height : 1.0;
+}
+
+std::vector<double> interleaved(const Mesh& m) {
+  std::vector<double> x(2 * m.node_count());
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    x[2 * n] = m.x[n];
+    x[2 * n + 1] = m.y[n];
+  }
+  return x;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+/// The whole contact state. Heap-allocated once, so the references that
+/// the phases hold to `discrete` and `reference` stay valid when a Contact
+/// moves.
+struct Contact::Impl {
+  ContactSpec spec;
+  DiscreteElements discrete;
+  std::vector<double> reference;  ///< X, 2 per node [m]
+  BroadPhase broad;
+  NarrowPhase narrow;
+  std::vector<double> node_force;
+  std::vector<uint8_t> in_contact;
+
+  Impl(const Mesh& mesh, const ContactSpec& s)
+      : spec(checked(s)),
+        discrete(find_discrete_elements(mesh, s.surfaces)),
+        reference(interleaved(mesh)),
+        broad(discrete, reference.data(), skin_of(s, discrete)),
+        narrow(discrete, reference.data(), s),
+        node_force(2 * mesh.node_count(), 0.0),
+        in_contact(mesh.node_count(), 0) {}
+};
+
+Contact::Contact(const Mesh& mesh, const ContactSpec& spec)
+    : impl_(std::make_unique<Impl>(mesh, spec)) {}
+Contact::~Contact() = default;
+Contact::Contact(Contact&&) noexcept = default;
+Contact& Contact::operator=(Contact&&) noexcept = default;
+
+// One contact pass, as Simulation::step() calls it (STYLE: step 4): broad
+// phase only when the skin is exceeded, then the narrow phase.
+ContactPass Contact::add_forces(const double* u, const double* v, double dt, double* f) {
+  Impl& s = *impl_;
+  ContactPass pass;
+  const auto t0 = std::chrono::steady_clock::now();
+  pass.rebuilt = s.broad.update(u);
+  if (pass.rebuilt) s.narrow.remap(s.broad.couples());
+  pass.detection_s = seconds_since(t0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  const NarrowPass n = s.narrow.run(s.broad.couples(), u, v, dt, s.node_force.data(),
+                                    s.in_contact.data());
+  for (int32_t node : s.discrete.surface_nodes) {
+    f[2 * node] += s.node_force[2 * node];
+    f[2 * node + 1] += s.node_force[2 * node + 1];
+  }
+  pass.potential = n.potential;
+  pass.friction_dissipated = n.dissipated;
+  pass.forces_s = seconds_since(t1);
+  return pass;
+}
+
+std::size_t Contact::element_count() const { return impl_->discrete.size(); }
+std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
+const std::vector<double>& Contact::node_force() const { return impl_->node_force; }
+const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_contact; }
+double Contact::skin() const { return impl_->broad.skin(); }
+
+// SPEC 1.5 and 1.7: a target point's penalty stiffness is A E_p / H with
+// A = l_t / n_t; its largest value, bounded in the reference geometry by the
+// longest target edge and the smallest discrete-element altitude.
+double Contact::max_point_stiffness() const {
+  const DiscreteElements& d = impl_->discrete;
+  if (d.size() == 0) return 0.0;
+  return d.max_target_edge / impl_->spec.points_per_edge * impl_->spec.penalty / d.min_height;
+}
+
+}  // namespace fdem

@@ -1,0 +1,68 @@
+#pragma once
+/// \file Contact between discrete elements: MRCK-style cell search with a
+/// Verlet skin (SPEC 1.4) and triangle-to-point penalty forces with Coulomb
+/// friction (SPEC 1.5), both directions of every couple.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fdem/io/case.hpp"
+#include "fdem/mesh/mesh.hpp"
+
+namespace fdem {
+
+/// What one contact pass reports.
+struct ContactPass {
+  double potential = 0;            ///< sum of A E_p h^2 / (2 H) over active points [J/m]
+  double friction_dissipated = 0;  ///< work lost to slip during this step [J/m], >= 0
+  bool rebuilt = false;            ///< the candidate list was rebuilt this step
+  double detection_s = 0;          ///< wall time of the broad phase [s]
+  double forces_s = 0;             ///< wall time of the narrow phase [s]
+};
+
+/// The contact model of a mesh.
+class Contact {
+ public:
+  /// Discrete elements: every element that owns an edge of a contact
+  /// surface. spec.surfaces = "cracks": the boundaries named "crack:*";
+  /// "all": every boundary edge of the mesh (edges used by one triangle).
+  /// Throws InputError for a bad spec (penalty <= 0, friction < 0,
+  /// points_per_edge < 1, skin < 0, unknown surfaces) or a crack edge that
+  /// is not the edge of exactly one triangle. Keeps no reference to `mesh`.
+  Contact(const Mesh& mesh, const ContactSpec& spec);
+  ~Contact();
+  Contact(Contact&&) noexcept;             ///< moves the whole state, history included
+  Contact& operator=(Contact&&) noexcept;  ///< moves the whole state, history included
+
+  /// Adds the contact forces for displacements u and velocities v (2 per
+  /// node, interleaved; x = X + u) to f, and advances the friction history by
+  /// dt [s]. Also fills node_force() and node_in_contact(). Deterministic:
+  /// the result does not depend on the thread count.
+  ContactPass add_forces(const double* u, const double* v, double dt, double* f);
+
+  /// Number of discrete elements.
+  std::size_t element_count() const;
+  /// Number of candidate couples in the current list.
+  std::size_t couple_count() const;
+  /// Contact force on each node from the last pass (2 per node) [N/m].
+  const std::vector<double>& node_force() const;
+  /// 1 where a node took part in an active contact in the last pass: the
+  /// two nodes of an active point's target edge and the three nodes of its
+  /// contactor (the nodes that receive its force).
+  const std::vector<uint8_t>& node_in_contact() const;
+  /// Largest penalty stiffness A E_p / H of a target point [N/m^2: N/m of
+  /// force per m of penetration, per unit thickness], for the contact
+  /// time-step limit (SPEC 1.7). Reference geometry, bounded above: the
+  /// longest target edge l_t (A = l_t / n_t) over H_min, the smallest
+  /// altitude of any discrete element. 0 without discrete elements.
+  double max_point_stiffness() const;
+  /// The Verlet skin in use [m]: spec.skin, or 0.1 of the smallest
+  /// reference altitude of a discrete element when spec.skin = 0.
+  double skin() const;
+
+ private:
+  struct Impl;  // contact.cpp: discrete elements, broad and narrow phase
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fdem

@@ -1,0 +1,108 @@
+#include "fdem/contact/discrete_elements.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+int DiscreteElements::edge_count(std::size_t i) const {
+  return std::popcount(unsigned(target_edges[i]));
+}
+
+namespace {
+
+/// One edge of one triangle, keyed by its node pair in ascending order.
+struct EdgeUse {
+  int32_t lo, hi;    ///< node indices, lo < hi
+  int32_t triangle;  ///< index in Mesh::triangles
+  int32_t local;     ///< k: the edge from node k to node (k+1) % 3
+};
+
+bool key_less(const EdgeUse& a, const EdgeUse& b) {
+  return a.lo != b.lo ? a.lo < b.lo : (a.hi != b.hi ? a.hi < b.hi : a.triangle < b.triangle);
+}
+
+/// Every edge of every triangle, sorted by node pair: the uses of one edge
+/// are adjacent.
+std::vector<EdgeUse> sorted_edge_uses(const Mesh& mesh) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * mesh.element_count());
+  for (std::size_t t = 0; t < mesh.element_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), int32_t(t), k});
+    }
+  std::sort(uses.begin(), uses.end(), key_less);
+  return uses;
+}
+
+/// Smallest altitude of a triangle: 2 A / longest edge [m].
+double triangle_height(const Mesh& m, const std::array<int32_t, 3>& n) {
+  const double ax = m.x[n[1]] - m.x[n[0]], ay = m.y[n[1]] - m.y[n[0]];
+  const double bx = m.x[n[2]] - m.x[n[0]], by = m.y[n[2]] - m.y[n[0]];
+  const double cx = m.x[n[2]] - m.x[n[1]], cy = m.y[n[2]] - m.y[n[1]];
+  const double longest = std::sqrt(std::max({ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy}));
+  return std::abs(ax * by - ay * bx) / longest;
+}
+
+}  // namespace
+
+DiscreteElements find_discrete_elements(const Mesh& mesh, const std::string& surfaces) {
+  if (surfaces != "cracks" && surfaces != "all")
+    throw InputError("contact.surfaces: expected \"cracks\" or \"all\", got \"" + surfaces + "\"");
+  const std::vector<EdgeUse> uses = sorted_edge_uses(mesh);
+  // Bit k of mask[t]: edge k of triangle t carries target points.
+  std::vector<uint8_t> mask(mesh.element_count(), 0);
+  if (surfaces == "all") {
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i + 1;
+      while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+      if (j == i + 1) mask[uses[i].triangle] |= uint8_t(1u << uses[i].local);
+      i = j;
+    }
+  } else {
+    for (const auto& [name, boundary] : mesh.boundaries) {
+      if (name.rfind("crack:", 0) != 0) continue;
+      for (const auto& e : boundary.edges) {
+        const EdgeUse probe{std::min(e[0], e[1]), std::max(e[0], e[1]), -1, 0};
+        auto it = std::lower_bound(uses.begin(), uses.end(), probe, key_less);
+        const bool found = it != uses.end() && it->lo == probe.lo && it->hi == probe.hi;
+        const bool single =
+            found && (it + 1 == uses.end() || (it + 1)->lo != probe.lo || (it + 1)->hi != probe.hi);
+        if (!single)
+          throw InputError("contact: edge (" + std::to_string(e[0]) + ", " +
+                           std::to_string(e[1]) + ") of boundary \"" + name + "\" is " +
+                           (found ? "shared by two triangles" : "not an edge of the mesh") +
+                           "; a crack face edge must belong to exactly one triangle");
+        mask[it->triangle] |= uint8_t(1u << it->local);
+      }
+    }
+  }
+  DiscreteElements d;
+  for (std::size_t t = 0; t < mesh.element_count(); ++t) {
+    if (!mask[t]) continue;
+    const auto& n = mesh.triangles[t];
+    d.element.push_back(int32_t(t));
+    d.nodes.push_back(n);
+    d.target_edges.push_back(mask[t]);
+    for (int k = 0; k < 3; ++k) {
+      d.surface_nodes.push_back(n[k]);
+      if (mask[t] & (1u << k)) {
+        const int32_t a = n[k], b = n[(k + 1) % 3];
+        d.max_target_edge =
+            std::max(d.max_target_edge, std::hypot(mesh.x[b] - mesh.x[a], mesh.y[b] - mesh.y[a]));
+      }
+    }
+    const double h = triangle_height(mesh, n);
+    d.min_height = d.size() == 1 ? h : std::min(d.min_height, h);
+  }
+  std::sort(d.surface_nodes.begin(), d.surface_nodes.end());
+  d.surface_nodes.erase(std::unique(d.surface_nodes.begin(), d.surface_nodes.end()),
+                        d.surface_nodes.end());
+  return d;
+}
+
+}  // namespace fdem

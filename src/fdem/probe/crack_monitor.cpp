@@ -1,0 +1,120 @@
+#include "fdem/probe/crack_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+namespace {
+
+/// The points at reference position `s` along the crack on each face, by
+/// linear interpolation between the bracketing node pairs.
+std::pair<FacePoint, FacePoint> face_points(const CrackFaces& c, double s) {
+  const auto& pos = c.position;
+  const std::size_t hi = std::size_t(
+      std::clamp<long>(std::upper_bound(pos.begin(), pos.end(), s) - pos.begin(), 1,
+                       long(pos.size()) - 1));
+  const std::size_t lo = hi - 1;
+  const double w = (s - pos[lo]) / (pos[hi] - pos[lo]);
+  FacePoint lower{{c.pairs[lo][0], c.pairs[hi][0]}, {1.0 - w, w}};
+  FacePoint upper{{c.pairs[lo][1], c.pairs[hi][1]}, {1.0 - w, w}};
+  return {lower, upper};
+}
+
+std::vector<std::string> columns(int pairs) {
+  std::vector<std::string> c{"t"};
+  char name[16];
+  for (const char* q : {"a", "s"})
+    for (int i = 1; i <= pairs; ++i) {
+      std::snprintf(name, sizeof name, "%s%02d", q, i);
+      c.push_back(name);
+    }
+  c.push_back("FN");
+  c.push_back("FT");
+  return c;
+}
+
+/// Projection on `dir` of the difference upper - lower of field w.
+double difference(const FacePoint& up, const FacePoint& low, const double* w,
+                  const std::array<double, 2>& dir) {
+  double d = 0;
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 2; ++c)
+      d += dir[c] * (up.weights[k] * w[2 * up.nodes[k] + c] -
+                     low.weights[k] * w[2 * low.nodes[k] + c]);
+  return d;
+}
+
+}  // namespace
+
+CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
+                           const std::string& path)
+    : name_(crack.name),
+      normal_(crack.normal),
+      tangent_(crack.tangent),
+      every_(every),
+      csv_(path, columns(pairs)),
+      in_contact_(std::size_t(pairs), 0) {
+  if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
+    throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
+  const Mesh& m = sim.mesh();
+  std::vector<double> x(2 * m.node_count());
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    x[2 * n] = m.x[n];
+    x[2 * n + 1] = m.y[n];
+  }
+  const double span = crack.uniform_end - crack.uniform_begin;
+  for (int i = 0; i < pairs; ++i) {
+    const auto [low, up] = face_points(crack, crack.uniform_begin + (i + 0.5) * span / pairs);
+    lower_.push_back(low);
+    upper_.push_back(up);
+    gap0_.push_back(difference(up, low, x.data(), normal_));
+  }
+  for (const auto& p : crack.pairs)
+    if (p[0] != p[1]) face_nodes_.push_back(p[1]);
+  row_.reserve(2 * std::size_t(pairs) + 3);
+}
+
+void CrackMonitor::observe(const Simulation& sim) {
+  if (sim.step_index() % std::size_t(every_) != 0) return;
+  const double* u = sim.displacement().data();
+  const std::size_t n = lower_.size();
+  row_.assign(1, sim.time());
+  // a_i = (X_up - X_low) . n + (u_up - u_low) . n: the reference gap is
+  // precomputed, so an aperture of 5e-8 m keeps its digits next to
+  // coordinates of 1e-2 m.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = gap0_[i] + difference(upper_[i], lower_[i], u, normal_);
+    row_.push_back(a);
+    if (a < 0) ++in_contact_[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) row_.push_back(difference(upper_[i], lower_[i], u, tangent_));
+  double fx = 0, fy = 0;
+  if (const Contact* c = sim.contact()) {
+    const auto& f = c->node_force();
+    for (int32_t node : face_nodes_) {
+      fx += f[2 * node];
+      fy += f[2 * node + 1];
+    }
+  }
+  const double fn = std::abs(fx * normal_[0] + fy * normal_[1]);
+  const double ft = std::abs(fx * tangent_[0] + fy * tangent_[1]);
+  row_.push_back(fn);
+  row_.push_back(ft);
+  csv_.row(row_);
+  ++rows_;
+  fn_max_ = std::max(fn_max_, fn);
+  ft_max_ = std::max(ft_max_, ft);
+  if (fn > 0) ratio_max_ = std::max(ratio_max_, ft / fn);
+}
+
+std::vector<double> CrackMonitor::contact_fraction() const {
+  std::vector<double> f;
+  for (std::size_t c : in_contact_) f.push_back(rows_ ? double(c) / double(rows_) : 0.0);
+  return f;
+}
+
+}  // namespace fdem

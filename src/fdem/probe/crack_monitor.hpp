@@ -1,0 +1,55 @@
+#pragma once
+/// \file crack_<name>.csv: aperture and slip at monitor pairs along a crack,
+/// and the contact force between its faces (SPEC 1.6, 3.3).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "fdem/io/csv_writer.hpp"
+#include "fdem/solver/simulation.hpp"
+
+namespace fdem {
+
+/// A material point on one face: two face nodes and their weights.
+struct FacePoint {
+  std::array<int32_t, 2> nodes{};
+  std::array<double, 2> weights{};
+};
+
+/// One crack's monitor. N pairs sit at the centres of N equal intervals of
+/// the uniform-aperture part [uniform_begin, uniform_end]; each pair has a
+/// point on each face at the same reference position along the crack.
+/// Rows: t, a01..aNN, s01..sNN, FN, FT every `monitors.every` steps, with
+///   a_i = (p_up - p_low) . n,
+///   s_i = [(p_up - p_low) - (P_up - P_low)] . t,
+///   FN = |F . n|, FT = |F . t|, F the contact force the upper face receives.
+class CrackMonitor : public StepObserver {
+ public:
+  CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
+               const std::string& path);
+  void observe(const Simulation& sim) override;
+  void flush() { csv_.flush(); }
+
+  const std::string& name() const { return name_; }
+  double fn_max() const { return fn_max_; }
+  double ft_max() const { return ft_max_; }
+  /// Largest FT / FN over the rows with FN > 0.
+  double ft_over_fn_max() const { return ratio_max_; }
+  /// Per pair: fraction of rows with a_i < 0 (the faces overlap: in contact).
+  std::vector<double> contact_fraction() const;
+
+ private:
+  std::string name_;
+  std::array<double, 2> normal_, tangent_;
+  std::vector<FacePoint> lower_, upper_;
+  std::vector<double> gap0_;         ///< (P_up - P_low) . n per pair [m]
+  std::vector<int32_t> face_nodes_;  ///< upper-face nodes that are not shared tips
+  int every_;
+  CsvWriter csv_;
+  std::vector<double> row_;
+  std::vector<std::size_t> in_contact_;
+  std::size_t rows_ = 0;
+  double fn_max_ = 0, ft_max_ = 0, ratio_max_ = 0;
+};
+
+}  // namespace fdem
