@@ -12,6 +12,9 @@ foreach(suite unit physics)
       FDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/cases"
       FDEM_EXE="$<TARGET_FILE:fdem>")
     add_dependencies(fdem_${suite}_tests fdem)
-    gtest_discover_tests(fdem_${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # ctest runs two suites at once on two cores: one OpenMP thread each keeps
+    # the cores from being oversubscribed (tests that need threads ask for them).
+    gtest_discover_tests(fdem_${suite}_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endforeach()

@@ -116,7 +116,8 @@ TEST(CaseReader, FillsDefaults) {
   EXPECT_NE(resolved.find("[[excitation]]"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("strain = 1e-06"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("cracks = []"), std::string::npos) << resolved;
-  EXPECT_NE(resolved.find("[contact]\npenalty = 5e+11"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("[contact]\nfriction = 1.0\npenalty = 5e+11"), std::string::npos)
+      << resolved;
   EXPECT_NE(resolved.find("surfaces = \"cracks\""), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("[monitors]\ncrack_pairs = 15\nevery = 50"), std::string::npos)
       << resolved;
@@ -456,7 +457,8 @@ TEST(CaseReader, OverrideNewKeysAndTables) {
 }
 
 TEST(CaseReader, OverrideCrackKeys) {
-  const std::string cracked = plate + "[[geometry.cracks]]\naperture = 5e-8\n";
+  const std::string cracked =
+      plate + "[[geometry.cracks]]\naperture = 5e-8\ncenter = [12.5e-3, 25e-3]\n";
   EXPECT_EQ(parse(cracked).geometry.cracks[0].aperture, 5e-8);
   const Case closed = parse(cracked, {"geometry.cracks.0.aperture=0"});
   EXPECT_EQ(closed.geometry.cracks[0].aperture, 0.0);
@@ -634,6 +636,24 @@ TEST(CaseReader, DocumentedExampleIsValid) {
   ASSERT_EQ(c.sensors.size(), 1u);
   EXPECT_EQ(c.sensors[0].position, (std::array<double, 2>{12.5e-3, 30e-3}));
   EXPECT_EQ(c.time.dt, 4e-9);
+}
+
+TEST(CaseReader, DocumentedCrackExampleIsValid) {
+  // The second ```toml block of docs/case-file.md: the paper's open crack.
+  std::ifstream doc(data_dir + "/../../docs/case-file.md");
+  ASSERT_TRUE(doc);
+  std::string line, example;
+  for (int block = 0; block < 2; ++block) {
+    example.clear();
+    while (std::getline(doc, line) && line != "```toml") {
+    }
+    while (std::getline(doc, line) && line != "```") example += line + "\n";
+  }
+  const Case c = parse(minimal + example);
+  ASSERT_EQ(c.geometry.cracks.size(), 1u);
+  CrackSpec expected;
+  expected.aperture = 5e-8;
+  EXPECT_EQ(fields(c.geometry.cracks[0]), fields(expected));
 }
 
 // ---- the bad case files -------------------------------------------------------------

@@ -70,7 +70,8 @@ Mesh crack_blocks(double w, double h, int nx, int ny, double gap, double jitter 
     }
   }
   Mesh m;
-  append(m, lower, [](const std::string& n) { return n == "top" ? "crack:c:lower" : "lower:" + n; });
+  append(m, lower,
+         [](const std::string& n) { return n == "top" ? "crack:c:lower" : "lower:" + n; });
   append(m, upper,
          [](const std::string& n) { return n == "bottom" ? "crack:c:upper" : "upper:" + n; });
   return m;
@@ -164,7 +165,9 @@ TEST(DiscreteElements, CrackFacesOnly) {
   ASSERT_EQ(d.size(), 16u);  // one element per face edge, 8 per face
   for (std::size_t i = 0; i < d.size(); ++i) {
     EXPECT_EQ(d.edge_count(i), 1);
-    if (i > 0) EXPECT_LT(d.element[i - 1], d.element[i]);
+    if (i > 0) {
+      EXPECT_LT(d.element[i - 1], d.element[i]);
+    }
     // The target edge is a crack edge, in the triangle's CCW order.
     const int k = std::countr_zero(unsigned(d.target_edges[i]));
     const int32_t a = d.nodes[i][k], b = d.nodes[i][(k + 1) % 3];
@@ -197,7 +200,7 @@ TEST(DiscreteElements, BadInput) {
 /// overlapping pairs that share a node, so a caller can check that the
 /// exclusion was exercised.
 std::size_t expect_same_couples(const Mesh& m, const std::string& surfaces, double margin,
-                                std::size_t* shared = nullptr) {
+                                std::size_t* shared = nullptr, bool* dense = nullptr) {
   const DiscreteElements d = find_discrete_elements(m, surfaces);
   const std::vector<double> x = reference_of(m);
   const std::vector<double> u(x.size(), 0.0);
@@ -216,6 +219,7 @@ std::size_t expect_same_couples(const Mesh& m, const std::string& surfaces, doub
   for (const Box& b : boxes) largest = std::max({largest, b.x1 - b.x0, b.y1 - b.y0});
   EXPECT_GE(search.cell_size(), largest);
   EXPECT_LE(search.cell_count(), 4 * d.size());
+  if (dense) *dense = search.dense_grid();
   if (shared) {
     *shared = 0;
     for (std::size_t i = 0; i < d.size(); ++i)
@@ -236,12 +240,16 @@ TEST(BroadPhase, CellSearchEqualsBruteForceOnJitteredCracks) {
                                           << margin << " " << surfaces);
           const Mesh m = crack_blocks(6e-3, 1e-3, 24, 4, gap, 0.2, seed);
           std::size_t shared = 0;
-          const std::size_t n = expect_same_couples(m, surfaces, margin, &shared);
+          bool dense = false;
+          const std::size_t n = expect_same_couples(m, surfaces, margin, &shared, &dense);
+          EXPECT_TRUE(dense);  // a compact set: the dense cell array
           // An open crack with a margin below half the gap has no couple
           // across it, and on one face only node-sharing neighbours
           // overlap: both searches must then agree on an empty list.
           const bool across = gap <= 2 * margin || std::string(surfaces) == "all";
-          if (across) EXPECT_GT(n, 0u);
+          if (across) {
+            EXPECT_GT(n, 0u);
+          }
           EXPECT_GT(shared, 0u);  // node-sharing neighbours were there to exclude
         }
 }
@@ -254,8 +262,8 @@ TEST(BroadPhase, CellSearchEqualsBruteForceOnRotatedBlocks) {
     for (int b = 0; b < 5; ++b) {
       // Blocks of different element sizes (the cell side follows the
       // largest), some overlapping, some apart.
-      const Mesh block = rotated_block(2e-3 * size(rng), 1e-3 * size(rng), 6, 3, angle(rng),
-                                       {pos(rng), pos(rng)});
+      const Mesh block =
+          rotated_block(2e-3 * size(rng), 1e-3 * size(rng), 6, 3, angle(rng), {pos(rng), pos(rng)});
       append(m, block, [b](const std::string& n) { return "b" + std::to_string(b) + n; });
     }
     SCOPED_TRACE(testing::Message() << "trial " << trial);
@@ -270,7 +278,9 @@ TEST(BroadPhase, CellSearchEqualsBruteForceOnRotatedBlocks) {
          [](const std::string& n) { return "far" + n; });
   append(m, rotated_block(1e-3, 1e-3, 4, 4, 0.2, {0.4e-3, 0.3e-3}),
          [](const std::string& n) { return "near" + n; });
-  EXPECT_GT(expect_same_couples(m, "all", 1e-5), 0u);
+  bool dense = true;
+  EXPECT_GT(expect_same_couples(m, "all", 1e-5, nullptr, &dense), 0u);
+  EXPECT_FALSE(dense);  // 1e7 cells in the bounding box: the hash table
 }
 
 TEST(BroadPhase, ContactListMatchesBruteForceWithSkin) {
@@ -303,8 +313,12 @@ struct TwoTriangles {
   Contact contact;
   std::vector<double> u, v, f;
   TwoTriangles(const Frame& fr, double gap, const ContactSpec& s)
-      : frame(fr), mesh(two_triangles(fr, contactor_at(gap))), contact(mesh, s),
-        u(12, 0.0), v(12, 0.0), f(12, 0.0) {}
+      : frame(fr),
+        mesh(two_triangles(fr, contactor_at(gap))),
+        contact(mesh, s),
+        u(12, 0.0),
+        v(12, 0.0),
+        f(12, 0.0) {}
   /// Sets C's displacement and velocity (local vectors, units of scale and
   /// scale per second).
   void move_contactor(Vec shift, Vec velocity = {0, 0}) {
@@ -339,7 +353,7 @@ TEST(NarrowPhase, PenetrationGivesPenaltyForceAlongTheEdgeNormal) {
   const double E_p = 5e11, L = 1e-3;
   for (double angle : {0.0, 0.3, 2.0, -2.7})
     for (Vec offset : {Vec{0, 0}, Vec{4e-3, -7e-3}, Vec{-1e-2, 3e-3}})
-      for (double h : {1e-3, 0.05, 0.4}) {
+      for (double h : {1e-3, 0.02, 0.1}) {  // beyond ~0.3 the left edge is nearer
         SCOPED_TRACE(testing::Message() << "angle " << angle << " h " << h);
         const double g = 0.1;
         TwoTriangles s({angle, L, offset}, g, spec_of(1));
@@ -508,11 +522,13 @@ TEST(Friction, StickThenSlipThenClearAfterSeparation) {
   // relative displacement beyond the elastic d = mu f_N l_c / (A E_p).
   const double E_p = 5e11, L = 1e-3, mu = 0.5, h = 1e-3, dt = 1e-8;
   const double f_n = 2 * L * E_p * h * L / (2 * L);  // H = 2 L
-  const double k_t = 2 * L * E_p / (3.5 * L);  // A E_p / l_c, l_c = 3.5 L
+  const double k_t = 2 * L * E_p / (3.5 * L);        // A E_p / l_c, l_c = 3.5 L
   const double reset = mu * f_n / k_t;
   const double step = reset / 10.5;  // the cap binds during step 11
   const double V = step / dt;        // [m/s]
-  TwoTriangles s({0.7, L, {2e-3, 1e-3}}, 0.0, spec_of(1, mu));
+  // A skin of 25 L: the excursions below stay inside it, so the couple stays
+  // in the list and its history is cleared by the narrow phase itself.
+  TwoTriangles s({0.7, L, {2e-3, 1e-3}}, 0.0, spec_of(1, mu, 25 * L));
   const Vec t = s.frame.vector({1.0 / L, 0});  // unit tangent
   double dissipated = 0, travelled = 0;
   int slipping = 0;
@@ -531,9 +547,13 @@ TEST(Friction, StickThenSlipThenClearAfterSeparation) {
       ++slipping;
       // Per step mu f_N (|d_trial| - reset): in steady slip |d_trial| =
       // reset + V dt; on the first slipping step n V dt - reset. The
-      // difference loses the digits of reset / (V dt) ~ 10: 1e-12.
+      // difference of two numbers ~10 V dt amplifies the rounding of reset,
+      // which carries that of f_N: the penetration h L is 1e-3 of the node
+      // coordinates (offset frame), so f_N is good to ~eps * 1e3 * 3 ~
+      // 1e-12, times 10.5 ~ 1e-11 of V dt. Bound 1e-10 of the step's
+      // dissipation; forgetting the reset would be O(1).
       const double slip = std::min(step, n * step - reset);
-      EXPECT_NEAR(pass.friction_dissipated, mu * f_n * slip, 1e-12 * mu * f_n * step);
+      EXPECT_NEAR(pass.friction_dissipated, mu * f_n * slip, 1e-10 * mu * f_n * step);
     } else {
       EXPECT_EQ(pass.friction_dissipated, 0.0) << "step " << n;
     }
@@ -541,15 +561,17 @@ TEST(Friction, StickThenSlipThenClearAfterSeparation) {
     dissipated += pass.friction_dissipated;
   }
   EXPECT_EQ(slipping, 20);
-  EXPECT_NEAR(dissipated, mu * f_n * (travelled - reset), 1e-11 * mu * f_n * travelled);
+  // The same bound for the total (errors of the 20 slipping steps add).
+  EXPECT_NEAR(dissipated, mu * f_n * (travelled - reset), 1e-10 * mu * f_n * travelled);
 
   // Leave contact, then come back: the history was cleared, so the first
-  // step back gives k_t V dt, not the cap. Twice: once lifted clear of T
-  // (the boxes part), once moved aside so that P is inside C's box but
-  // outside C (the point test clears it).
-  for (Vec away : {Vec{travelled / L, 2 * h}, Vec{0.3, -0.5}}) {
+  // step back gives k_t V dt, not the cap. Twice: once lifted far clear of
+  // T (the boxes part: the couple is skipped and its history dropped), once
+  // moved aside so that P is inside C's box but outside C (the point test
+  // clears it).
+  for (Vec away : {Vec{travelled / L, 10.0}, Vec{0.3, -0.5}}) {
     s.move_contactor(away, {V / L, 0});
-    s.pass(dt);
+    EXPECT_FALSE(s.pass(dt).rebuilt);
     for (double x : s.contact.node_force()) EXPECT_EQ(x, 0.0);
     travelled += step;
     s.move_contactor({travelled / L, -h}, {V / L, 0});

@@ -154,8 +154,8 @@ TEST_F(PaperCrack, ReportsItsSizeAndFollowsTheCrack) {
   // The paper reports 12,894 CST for its cracked plate; as for the intact
   // plate (test_mesh.cpp), Gmsh versions move the count by a few percent.
   EXPECT_NEAR(double(open_->element_count()), 12894.0, 0.05 * 12894.0);
-  // Gmsh 4.8's 1D mesher puts floor(L / s + 1.99) nodes on a curve of
-  // length L at uniform size s: floor(34.72 + 1.99) = 36.
+  // Gmsh 4.8's 1D mesher (meshGEdge.cpp) puts floor(L / s + 1.99) nodes
+  // on a curve of length L at uniform size s: floor(34.72 + 1.99) = 36.
   EXPECT_EQ(c.pairs.size(), 36u);
   // The ends are the crack's end points, to rounding of 2.5e-2 m (1e-17).
   EXPECT_NEAR(c.position.front(), -16.6667e-3 / 2, 1e-15);
@@ -261,8 +261,8 @@ TEST(Cracks, InclinedThirtyDegrees) {
   EXPECT_NEAR(c.tangent[0], std::sqrt(3.0) / 2, 1e-15);
   EXPECT_NEAR(c.tangent[1], 0.5, 1e-15);
   EXPECT_EQ(shared_tips(c), 2u);
-  // Gmsh places the crack's nodes on the segment; before the offset (tips)
-  // and after it (across = +-w a/2), to rounding of coordinates ~1e-2 m.
+  // The gap across the line and the position along it, as for the
+  // horizontal crack; coordinates ~1e-2 m round to ~2e-18 m.
   for (std::size_t k2 = 0; k2 < c.pairs.size(); ++k2) {
     const auto [l, u] = c.pairs[k2];
     const double gap = across(m, c, u) - across(m, c, l);

@@ -55,6 +55,14 @@ inline uint64_t mix(uint64_t k) {
 }  // namespace
 
 int32_t CellSearch::cell_id(uint32_t ix, uint32_t iy) {
+  if (dense_rows_ > 0) {
+    int32_t& id = dense_[std::size_t(ix) * dense_rows_ + iy];
+    if (id < 0) {
+      id = int32_t(cell_start_.size());
+      cell_start_.push_back(0);  // a count for now; prefix sums later
+    }
+    return id;
+  }
   const uint64_t key = (uint64_t(ix) << 32) | iy;
   const uint64_t mask = table_key_.size() - 1;
   for (uint64_t slot = mix(key) & mask;; slot = (slot + 1) & mask) {
@@ -98,9 +106,20 @@ void CellSearch::find(const std::vector<Box>& boxes,
   cell_size_ = side;
   const double inv = 1.0 / side;
 
-  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, 8 * n));
-  table_key_.assign(capacity, kEmpty);
-  table_cell_.resize(capacity);
+  // The occupied cells are looked up in a dense array over the bounding
+  // box when it holds few cells (a compact set: better locality), else in
+  // a hash table with load factor <= 1/2 (a spread set): either way the
+  // cost is linear in n.
+  const double columns = std::floor((ex - ox) * inv) + 1, rows = std::floor((ey - oy) * inv) + 1;
+  if (columns * rows <= double(4 * n + 64)) {
+    dense_rows_ = uint32_t(rows);
+    dense_.assign(std::size_t(columns * rows), -1);
+  } else {
+    dense_rows_ = 0;
+    const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(64, 8 * n));
+    table_key_.assign(capacity, kEmpty);
+    table_cell_.resize(capacity);
+  }
   range_.resize(n);
   entry_begin_.resize(n + 1);
   entry_cell_.clear();

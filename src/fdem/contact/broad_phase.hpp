@@ -22,6 +22,7 @@ struct Couple {
   int32_t first = 0;   ///< discrete element index, < second
   int32_t second = 0;  ///< discrete element index
 
+  /// Same two elements.
   friend bool operator==(const Couple&, const Couple&) = default;
   /// Lexicographic (first, second): the order of the candidate list.
   friend bool operator<(const Couple& a, const Couple& b) {
@@ -57,11 +58,15 @@ std::vector<Couple> brute_force_couples(const std::vector<Box>& boxes,
 /// The MRCK-style cell search (SPEC 1.4). Space is cut into identical square
 /// cells of side at least the largest box extent; each box is mapped to the
 /// cells it overlaps (at most 2 x 2); two elements that share a cell are
-/// tested for box overlap and a shared node. The occupied cells live in a
-/// hash table, so the cost is linear in the number of elements whatever the
-/// extent of space. The result equals brute_force_couples() exactly. The
-/// object keeps its buffers between calls: after the first calls, a search
-/// allocates nothing.
+/// candidates when, besides, their boxes overlap and they share no node.
+/// The box test keeps out the pairs that share a cell while up to two cells
+/// apart: they cannot touch before the next rebuild either (see
+/// BroadPhase), and it makes the list independent of the grid, equal to
+/// brute_force_couples() exactly. The occupied cells live in a dense array
+/// when the bounding box holds at most ~4 cells per element, else in a hash
+/// table, so the cost is linear in the number of elements whatever the
+/// extent of space. The object keeps its buffers between calls: after the
+/// first calls, a search allocates nothing.
 class CellSearch {
  public:
   /// Replaces `couples` with the candidate couples of `boxes` (triangle
@@ -70,6 +75,8 @@ class CellSearch {
             std::vector<Couple>& couples);
   /// Side of the cells of the last search [m].
   double cell_size() const { return cell_size_; }
+  /// Whether the last search used the dense cell array (else the hash table).
+  bool dense_grid() const { return dense_rows_ > 0; }
   /// Number of occupied cells in the last search.
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
@@ -78,13 +85,15 @@ class CellSearch {
   int32_t cell_id(uint32_t ix, uint32_t iy);
 
   double cell_size_ = 0;
+  uint32_t dense_rows_ = 0;          ///< > 0: cells in dense_, column-major with this many rows
+  std::vector<int32_t> dense_;       ///< cell id of each cell of the bounding box, -1 empty
   std::vector<uint64_t> table_key_;  ///< open-addressing hash table: packed (ix, iy)
   std::vector<int32_t> table_cell_;  ///< dense cell id of each table slot
   std::vector<std::array<uint32_t, 4>> range_;  ///< ix0, iy0, ix1, iy1 of each box
-  std::vector<int32_t> entry_begin_;  ///< entries of box i: [entry_begin_[i], entry_begin_[i+1])
-  std::vector<int32_t> entry_cell_;   ///< cell of each (box, cell) entry, (ix, iy) loop order
-  std::vector<int32_t> cell_start_;   ///< elements of cell c: [cell_start_[c], cell_start_[c+1])
-  std::vector<int32_t> cell_fill_;    ///< fill cursor per cell
+  std::vector<int32_t> entry_begin_;   ///< entries of box i: [entry_begin_[i], entry_begin_[i+1])
+  std::vector<int32_t> entry_cell_;    ///< cell of each (box, cell) entry, (ix, iy) loop order
+  std::vector<int32_t> cell_start_;    ///< elements of cell c: [cell_start_[c], cell_start_[c+1])
+  std::vector<int32_t> cell_fill_;     ///< fill cursor per cell
   std::vector<int32_t> cell_element_;  ///< element lists of all cells, each ascending
   std::vector<int32_t> partners_;      ///< partners of one element, before sorting
 };

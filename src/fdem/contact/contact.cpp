@@ -81,8 +81,8 @@ ContactPass Contact::add_forces(const double* u, const double* v, double dt, dou
   pass.detection_s = seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
-  const NarrowPass n = s.narrow.run(s.broad.couples(), u, v, dt, s.node_force.data(),
-                                    s.in_contact.data());
+  const NarrowPass n =
+      s.narrow.run(s.broad.couples(), u, v, dt, s.node_force.data(), s.in_contact.data());
   for (int32_t node : s.discrete.surface_nodes) {
     f[2 * node] += s.node_force[2 * node];
     f[2 * node + 1] += s.node_force[2 * node + 1];

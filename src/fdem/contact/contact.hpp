@@ -30,7 +30,7 @@ class Contact {
   /// points_per_edge < 1, skin < 0, unknown surfaces) or a crack edge that
   /// is not the edge of exactly one triangle. Keeps no reference to `mesh`.
   Contact(const Mesh& mesh, const ContactSpec& spec);
-  ~Contact();
+  ~Contact();                              ///< frees the contact state
   Contact(Contact&&) noexcept;             ///< moves the whole state, history included
   Contact& operator=(Contact&&) noexcept;  ///< moves the whole state, history included
 

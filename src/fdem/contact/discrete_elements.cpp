@@ -44,7 +44,8 @@ double triangle_height(const Mesh& m, const std::array<int32_t, 3>& n) {
   const double ax = m.x[n[1]] - m.x[n[0]], ay = m.y[n[1]] - m.y[n[0]];
   const double bx = m.x[n[2]] - m.x[n[0]], by = m.y[n[2]] - m.y[n[0]];
   const double cx = m.x[n[2]] - m.x[n[1]], cy = m.y[n[2]] - m.y[n[1]];
-  const double longest = std::sqrt(std::max({ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy}));
+  const double longest =
+      std::sqrt(std::max({ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy}));
   return std::abs(ax * by - ay * bx) / longest;
 }
 
@@ -73,8 +74,8 @@ DiscreteElements find_discrete_elements(const Mesh& mesh, const std::string& sur
         const bool single =
             found && (it + 1 == uses.end() || (it + 1)->lo != probe.lo || (it + 1)->hi != probe.hi);
         if (!single)
-          throw InputError("contact: edge (" + std::to_string(e[0]) + ", " +
-                           std::to_string(e[1]) + ") of boundary \"" + name + "\" is " +
+          throw InputError("contact: edge (" + std::to_string(e[0]) + ", " + std::to_string(e[1]) +
+                           ") of boundary \"" + name + "\" is " +
                            (found ? "shared by two triangles" : "not an edge of the mesh") +
                            "; a crack face edge must belong to exactly one triangle");
         mask[it->triangle] |= uint8_t(1u << it->local);

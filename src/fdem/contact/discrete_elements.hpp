@@ -21,8 +21,8 @@ struct DiscreteElements {
   /// surface and carries target points (SPEC 1.5).
   std::vector<uint8_t> target_edges;
   std::vector<int32_t> surface_nodes;  ///< sorted, unique nodes of all discrete elements
-  double min_height = 0;       ///< smallest reference altitude of a discrete element [m]
-  double max_target_edge = 0;  ///< longest reference target edge [m]
+  double min_height = 0;               ///< smallest reference altitude of a discrete element [m]
+  double max_target_edge = 0;          ///< longest reference target edge [m]
 
   /// Number of discrete elements.
   std::size_t size() const { return element.size(); }

@@ -28,7 +28,8 @@ NarrowPhase::NarrowPhase(const DiscreteElements& d, const double* reference,
       penalty_(spec.penalty),
       friction_(spec.friction),
       points_per_edge_(spec.points_per_edge),
-      history_(target_points(d, spec.points_per_edge)) {}
+      points_(target_points(d, spec.points_per_edge)),
+      history_(points_) {}
 
 void NarrowPhase::remap(const std::vector<Couple>& couples) {
   history_.remap(couples);
@@ -39,10 +40,13 @@ void NarrowPhase::remap(const std::vector<Couple>& couples) {
 // (SPEC 1.5; paper eqs. 2-4), all in the current configuration.
 //
 // Precision: every vector between two nodes is formed as (X_b - X_a) +
-// (u_b - u_a), never as a difference of current positions X + u. A closed
-// crack has both faces at the same reference position, so the penetration
-// comes from the displacements alone and keeps all its digits (SPEC 1.2
-// makes the same point for the strain).
+// (u_b - u_a), never as a difference of current positions X + u (SPEC 1.2
+// makes the same point for the strain). The vectors then carry rounding of
+// the order of eps times the element size instead of eps times the
+// coordinates, 50 times less in the paper's plate, and a penetration of
+// 1e-12 m next to coordinates of 1e-2 m keeps most of its digits; on a
+// closed crack the twin nodes of the two faces share X, so their
+// difference is the displacement difference alone.
 //
 // Geometry of one point P in contactor C = (p0, p1, p2), CCW, edges
 // E_e = p_{e+1} - p_e. w_e = E_e x (P - p_e) is twice the area of
@@ -71,14 +75,14 @@ void NarrowPhase::remap(const std::vector<Couple>& couples) {
 //
 // Potential: A E_p h^2 / (2 H) = f_N h / 2, the energy of the penalty
 // spring of stiffness A E_p / H compressed by h (SPEC 1.5).
-void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const double* v,
-                                 double dt, double* d, double ft[3][2], double fc[3][2],
-                                 CoupleForces& out, int shift_t, int shift_c) const {
+void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const double* v, double dt,
+                                 double* d, double ft[3][2], double fc[3][2], CoupleForces& out,
+                                 int shift_t, int shift_c) const {
   const double* X = reference_;
   const auto& tn = d_.nodes[t];
   const auto& cn = d_.nodes[k];
   const int n_t = points_per_edge_;
-  const int points = d_.edge_count(std::size_t(t)) * n_t;
+  const int points = points_[t];
   double ex[3], ey[3];
   for (int e = 0; e < 3; ++e) {
     const int32_t a = cn[e], b = cn[(e + 1) % 3];
@@ -86,7 +90,7 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
     ey[e] = (X[2 * b + 1] - X[2 * a + 1]) + (u[2 * b + 1] - u[2 * a + 1]);
   }
   const double two_area = ey[0] * ex[2] - ex[0] * ey[2];  // E_0 x (p2 - p0), p2 - p0 = -E_2
-  if (!(two_area > 0)) {  // an inverted contactor pushes nothing
+  if (!(two_area > 0)) {                                  // an inverted contactor pushes nothing
     for (int p = 0; p < points; ++p) d[p] = 0.0;
     return;
   }
@@ -99,7 +103,7 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
     const double tx = (X[2 * b] - X[2 * a]) + (u[2 * b] - u[2 * a]);
     const double ty = (X[2 * b + 1] - X[2 * a + 1]) + (u[2 * b + 1] - u[2 * a + 1]);
     const double area_weight = std::sqrt(tx * tx + ty * ty) / n_t;  // A = l_t / n_t
-    const double stiffness = area_weight * penalty_;                // A E_p [N/m per m]
+    const double stiffness = area_weight * penalty_;                // A E_p [N/m]
     // Contactor nodes relative to target node a.
     double rx[3], ry[3];
     for (int j = 0; j < 3; ++j) {
@@ -107,7 +111,7 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
       ry[j] = (X[2 * cn[j] + 1] - X[2 * a + 1]) + (u[2 * cn[j] + 1] - u[2 * a + 1]);
     }
     for (int p = 0; p < n_t; ++p, ++slot) {
-      const double s = (p + 0.5) / n_t;  // midpoint of sub-segment p
+      const double s = (p + 0.5) / n_t;       // midpoint of sub-segment p
       const double px = s * tx, py = s * ty;  // P - a
       double w[3];
       for (int e = 0; e < 3; ++e) w[e] = ex[e] * (py - ry[e]) - ey[e] * (px - rx[e]);
@@ -117,13 +121,16 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
       }
       const int m = (w[1] < w[0]) ? (w[2] < w[1] ? 2 : 1) : (w[2] < w[0] ? 2 : 0);
       const double l_c = std::sqrt(ex[m] * ex[m] + ey[m] * ey[m]);
-      const double h = w[m] / l_c, height = two_area / l_c;
-      const double f_n = stiffness * h / height;
-      const double nnx = ey[m] / l_c, nny = -ex[m] / l_c;  // outward normal n_N
-      const double ntx = ex[m] / l_c, nty = ey[m] / l_c;   // tangent n_T
+      const double inv_l = 1.0 / l_c;
+      const double h = w[m] * inv_l;  // h = w / l_c; H = 2 A_C / l_c
+      // f_N = A E_p h / H, with h / H = w / (2 A_C): the same ratio,
+      // without the two divisions by l_c.
+      const double f_n = stiffness * (w[m] / two_area);
+      const double ntx = ex[m] * inv_l, nty = ey[m] * inv_l;  // tangent n_T
+      const double nnx = nty, nny = -ntx;                     // outward normal n_N
       // Barycentric coordinates of P in C: node j is opposite edge j + 1.
-      const double wsum = w[0] + w[1] + w[2];
-      const double lambda[3] = {w[1] / wsum, w[2] / wsum, w[0] / wsum};
+      const double inv_sum = 1.0 / (w[0] + w[1] + w[2]);
+      const double lambda[3] = {w[1] * inv_sum, w[2] * inv_sum, w[0] * inv_sum};
       // Relative velocity of P against C's material point under P.
       double vrx = (1 - s) * v[2 * a] + s * v[2 * b];
       double vry = (1 - s) * v[2 * a + 1] + s * v[2 * b + 1];
@@ -132,11 +139,11 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
         vry -= lambda[j] * v[2 * cn[j] + 1];
       }
       double dt_hist = d[slot] + (vrx * ntx + vry * nty) * dt;
-      const double k_t = stiffness / l_c;  // A E_p / l_c
-      const double cap = friction_ * f_n;  // mu f_N
+      const double k_t = stiffness * inv_l;  // A E_p / l_c
+      const double cap = friction_ * f_n;    // mu f_N
       double f_t;
       if (k_t * std::abs(dt_hist) > cap) {  // slip: the cap binds
-        const double reset = cap / k_t;      // mu f_N l_c / (A E_p)
+        const double reset = cap / k_t;     // mu f_N l_c / (A E_p)
         out.dissipated += cap * (std::abs(dt_hist) - reset);
         dt_hist = std::copysign(reset, dt_hist);
         f_t = -std::copysign(cap, dt_hist);
@@ -177,7 +184,7 @@ void NarrowPhase::couple_forces(std::size_t c, const Couple& couple, const doubl
     }
     return;
   }
-  const int first_points = d_.edge_count(std::size_t(couple.first)) * points_per_edge_;
+  const int first_points = points_[couple.first];
   target_against(couple.first, couple.second, u, v, dt, d, out.first, out.second, out, 0, 3);
   target_against(couple.second, couple.first, u, v, dt, d + first_points, out.second, out.first,
                  out, 3, 0);

@@ -14,8 +14,8 @@ namespace fdem {
 
 /// What one narrow-phase pass sums over the active points.
 struct NarrowPass {
-  double potential = 0;   ///< sum of A E_p h^2 / (2 H) [J/m]
-  double dissipated = 0;  ///< friction work lost to slip this pass [J/m], >= 0
+  double potential = 0;           ///< sum of A E_p h^2 / (2 H) [J/m]
+  double dissipated = 0;          ///< friction work lost to slip this pass [J/m], >= 0
   std::size_t active_points = 0;  ///< (target point, contactor) pairs in contact
 };
 
@@ -71,6 +71,7 @@ class NarrowPhase {
   const double* reference_;
   double penalty_, friction_;
   int points_per_edge_;
+  std::vector<int32_t> points_;  ///< target points of each discrete element
   FrictionHistory history_;
   std::vector<Box> current_;           ///< boxes at the current positions, no margin
   std::vector<CoupleForces> results_;  ///< one slot per couple
