@@ -8,6 +8,11 @@
 namespace fdem {
 
 namespace {
+/// Smallest h / H counted as contact; see the precision note below.
+constexpr double kRoundoff = 1e-12;
+}  // namespace
+
+namespace {
 
 /// Couple lists shorter than this run on one thread: below it a parallel
 /// region's start-up and barrier cost more than the work.
@@ -55,7 +60,14 @@ void NarrowPhase::remap(const std::vector<Couple>& couples) {
 //   H_e = 2 A_C / |E_e| (height of C over edge e),
 //   h_e / H_e = w_e / (2 A_C), the barycentric coordinate of the node
 //   opposite edge e.
-// P is inside C iff every w_e > 0. The contacting edge minimises h_e / H_e,
+// P is inside C iff every w_e > kRoundoff 2 A_C, i.e. h_e / H_e > 1e-12.
+// The floor is round-off, not physics: w_e carries rounding of a few eps
+// times the element size squared, so a point on a closed crack's twin face
+// (h = 0 exactly in exact arithmetic) would otherwise flicker in and out of
+// contact with forces of 1e-8 N/m and move a plate at rest. 1e-12 H is
+// 4e-16 m in the paper's plate, a thousand times below the smallest
+// penetration of its cases (about 6e-13 m at a = 0, eps = 1e-8).
+// The contacting edge minimises h_e / H_e,
 // and
 //   f_N = A E_p h / H, A = l_t / n_t                          (paper eq. 2)
 // along n_N = (E_y, -E_x) / |E|, the outward normal of a CCW triangle's
@@ -115,7 +127,8 @@ void NarrowPhase::target_against(int32_t t, int32_t k, const double* u, const do
       const double px = s * tx, py = s * ty;  // P - a
       double w[3];
       for (int e = 0; e < 3; ++e) w[e] = ex[e] * (py - ry[e]) - ey[e] * (px - rx[e]);
-      if (!(w[0] > 0 && w[1] > 0 && w[2] > 0)) {  // outside C: history cleared
+      const double floor = kRoundoff * two_area;
+      if (!(w[0] > floor && w[1] > floor && w[2] > floor)) {  // outside C: history cleared
         d[slot] = 0.0;
         continue;
       }
