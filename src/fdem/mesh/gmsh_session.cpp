@@ -1,6 +1,7 @@
 #include "fdem/mesh/gmsh_session.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -42,7 +43,7 @@ std::string physical_name(int dim, int tag) {
 
 }  // namespace
 
-GmshSession::GmshSession() : lock_(gmsh_mutex) {
+GmshSession::GmshSession() : lock_(gmsh_mutex), caller_threads_(omp_get_max_threads()) {
   // No gmshrc: the mesh must not depend on the user's Gmsh preferences.
   gmsh::initialize(0, nullptr, false);
   try {
@@ -50,6 +51,7 @@ GmshSession::GmshSession() : lock_(gmsh_mutex) {
     gmsh::option::setNumber("General.NumThreads", 1);
   } catch (...) {
     gmsh::finalize();
+    omp_set_num_threads(caller_threads_);
     throw;
   }
 }
@@ -60,6 +62,9 @@ GmshSession::~GmshSession() {
   } catch (...) {
     // A destructor must not throw; nothing useful can be done here.
   }
+  // General.NumThreads calls omp_set_num_threads inside Gmsh: give the
+  // caller its own thread count back, or the solver would run on one.
+  omp_set_num_threads(caller_threads_);
 }
 
 void rethrow_as_input_error(const std::string& context) {

@@ -11,7 +11,8 @@ namespace fdem {
 
 /// Holds the Gmsh library for one scope: initialises it quietly (no
 /// configuration files, General.Terminal = 0, one thread) and finalises it
-/// on destruction, also when an exception leaves the scope. Gmsh is a
+/// on destruction, also when an exception leaves the scope, restoring the
+/// caller's OpenMP thread count (Gmsh's one-thread option changes it). Gmsh is a
 /// process-wide singleton, so sessions are serialised by a mutex; do not
 /// nest them.
 class GmshSession {
@@ -23,6 +24,7 @@ class GmshSession {
 
  private:
   std::unique_lock<std::mutex> lock_;
+  int caller_threads_;  ///< omp_get_max_threads() before the session
 };
 
 /// Rethrows the exception being handled as InputError, its message prefixed

@@ -11,6 +11,7 @@
 #include "fdem/mesh/crack_aperture.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/mesh/crack_split.hpp"
+#include "fdem/mesh/spatial_order.hpp"
 
 namespace fdem {
 
@@ -71,6 +72,7 @@ Mesh build_mesh(const Case& c) {
     if (path.is_relative() && !c.base_dir.empty()) path = std::filesystem::path(c.base_dir) / path;
     mesh = imported_with_cracks(path.lexically_normal().string());
   }
+  order_spatially(mesh);
   add_body_regions(mesh);
   return mesh;
 }

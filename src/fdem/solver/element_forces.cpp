@@ -16,9 +16,9 @@ LawKind law_kind(const std::string& key) {
 
 namespace {
 
-/// Loops shorter than this run on one thread: below it a parallel region's
-/// start-up and barrier cost more than the work.
-constexpr long kParallelMin = 1024;
+/// Meshes smaller than this run on one thread: below it the parallel
+/// region's start-up and barriers cost more than the work.
+constexpr long kParallelMin = 4096;
 
 /// Four doubles, one element per lane (GCC vector extension: compiles to
 /// AVX where enabled, to pairs of SSE2 operations otherwise). The laws are
@@ -193,32 +193,31 @@ template <class Law, bool with_damping>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
                      const double* v, double* f) {
   const ElementView s(set);
-  PassSums total;
-  for (std::size_t colour = 0; colour < set.colour_count(); ++colour) {
-    const long begin = long(set.colour_begin[colour]), end = long(set.colour_begin[colour + 1]);
-    if (end - begin < kParallelMin || omp_get_max_threads() == 1) {
-      element_range<Law, with_damping>(s, begin, end, c, u, v, f, total);
-      continue;
-    }
-    double power = 0;
-    int inverted = 0;
-#pragma omp parallel reduction(+ : power) reduction(| : inverted)
-    {
+  const bool parallel = omp_get_max_threads() > 1 && long(set.size()) >= kParallelMin;
+  double power = 0;
+  int inverted = 0;
+  // One parallel region for the whole pass and a barrier between colours:
+  // cheaper than a region per colour.
+#pragma omp parallel if (parallel) reduction(+ : power) reduction(| : inverted)
+  {
+    const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+    PassSums mine;
+    for (std::size_t colour = 0; colour < set.colour_count(); ++colour) {
+      const long begin = long(set.colour_begin[colour]);
+      const long end = long(set.colour_begin[colour + 1]);
       // Static split of the colour in multiples of four elements: no two
-      // elements of a colour share a node, so the threads never meet.
-      const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+      // elements of a colour share a node, so the threads never meet, and
+      // the groups of four start at the same elements for any thread count.
       const long groups = (end - begin + kLanes - 1) / kLanes;
       const long chunk = kLanes * ((groups + threads - 1) / threads);
       const long first = std::min(end, begin + me * chunk);
-      PassSums mine;
       element_range<Law, with_damping>(s, first, std::min(end, first + chunk), c, u, v, f, mine);
-      power += mine.power;
-      inverted |= mine.inverted;
+#pragma omp barrier
     }
-    total.power += power;
-    total.inverted |= inverted;
+    power += mine.power;
+    inverted |= mine.inverted;
   }
-  return {0.0, total.power, total.inverted != 0};
+  return {0.0, power, inverted != 0};
 }
 
 /// Sum of A0 W over the elements [J/m], evaluated on energy steps only.
