@@ -22,6 +22,9 @@ namespace {
 Mesh plate_with_cracks(const GeometrySpec& g) {
   Mesh mesh = mesh_plate(g);
   check_and_orient(mesh, "plate");
+  // Ordered before the split, which appends the duplicated nodes: the
+  // intact, closed and open meshes then share their numbering.
+  order_spatially(mesh);
   for (std::size_t i = 0; i < g.cracks.size(); ++i) {
     const CrackSpec& crack = g.cracks[i];
     if (!crack.enabled) {
@@ -43,6 +46,7 @@ Mesh plate_with_cracks(const GeometrySpec& g) {
 Mesh imported_with_cracks(const std::string& file) {
   Mesh mesh = import_msh(file);
   check_and_orient(mesh, file);
+  order_spatially(mesh);
   std::vector<CrackCut> cuts;
   for (const auto& entry : mesh.boundaries) {
     if (entry.first.rfind("crack:", 0) != 0) continue;
@@ -72,7 +76,6 @@ Mesh build_mesh(const Case& c) {
     if (path.is_relative() && !c.base_dir.empty()) path = std::filesystem::path(c.base_dir) / path;
     mesh = imported_with_cracks(path.lexically_normal().string());
   }
-  order_spatially(mesh);
   add_body_regions(mesh);
   return mesh;
 }

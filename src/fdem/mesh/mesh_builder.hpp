@@ -40,7 +40,8 @@ void write_msh(const Mesh& mesh, const std::string& path);
 /// case order (imported: by name), and the connected pieces are regions
 /// body0, body1, ... (add_body_regions), so a crack across the whole plate
 /// gives two bodies. Nodes and elements are numbered in space order
-/// (order_spatially), so body0 holds the lowest element.
+/// (order_spatially) before the split, whose duplicated nodes come last;
+/// body0 holds the lowest element.
 Mesh build_mesh(const Case& c);
 
 }  // namespace fdem
