@@ -177,3 +177,31 @@ TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A cracked run adds crack_<name>.csv (t, a01..aNN, s01..sNN, FN, FT), the
+// summary's crack keys, and contact fields in the VTU snapshots (SPEC 3.3).
+TEST(Run, CrackedPlateWritesMonitorsAndContactFields) {
+  const fs::path out = scratch("cracked");
+  const Result r =
+      fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read(out / "crack_mid.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,a01,a02,a03,a04,a05,s01,s02,s03,s04,s05,FN,FT");
+  const auto s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_GT(s["mesh"]["contact_elements"].get<int>(), 0);
+  const auto& crack = s["cracks"]["mid"];
+  for (const char* key : {"FN_max", "FT_max", "FT_over_FN_max", "contact_fraction"})
+    EXPECT_TRUE(crack.contains(key)) << key;
+  EXPECT_EQ(crack["contact_fraction"].size(), 5u);
+  // The wave reaches the closed crack within the run and presses it.
+  EXPECT_GT(crack["FN_max"].get<double>(), 0.0);
+  // Coulomb: friction never exceeds mu = 1 times the normal force.
+  EXPECT_LE(crack["FT_over_FN_max"].get<double>(), 1.0 + 1e-9);
+  const std::string vtu = read(out / "fields" / "fields_000000200.vtu");
+  EXPECT_NE(vtu.find("Name=\"contact_force\""), std::string::npos);
+  EXPECT_NE(vtu.find("Name=\"in_contact\""), std::string::npos);
+}
+
+}  // namespace
