@@ -2,6 +2,8 @@
 // the aperture offset, and build_mesh with cracks, on the Gmsh plate and on
 // imported meshes.
 #include <gtest/gtest.h>
+
+#include "support/expect_input_error.hpp"
 #include <unistd.h>
 
 #include <algorithm>
@@ -62,15 +64,7 @@ double centroid_across(const Mesh& m, const CrackFaces& c, std::size_t e) {
   return s;
 }
 
-template <class F>
-void expect_input_error(F f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << text << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
+using test::expect_input_error;
 
 std::size_t shared_tips(const CrackFaces& c) {
   std::size_t tips = 0;

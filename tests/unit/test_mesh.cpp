@@ -1,6 +1,8 @@
 // Unit tests of the mesh module: the Gmsh plate, .msh import and export,
 // orientation and statistics.
 #include <gtest/gtest.h>
+
+#include "support/expect_input_error.hpp"
 #include <unistd.h>
 
 #include <chrono>
@@ -29,16 +31,7 @@ double edge_length(const Mesh& m, const std::array<int32_t, 2>& e) {
   return std::hypot(m.x[e[1]] - m.x[e[0]], m.y[e[1]] - m.y[e[0]]);
 }
 
-/// Expects `f` to throw InputError whose message contains `text`.
-template <class F>
-void expect_input_error(F f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << text << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
+using test::expect_input_error;
 
 /// A temporary file path, removed at the end of the test.
 struct TempFile {
