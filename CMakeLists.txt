@@ -19,13 +19,15 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS src/fdem/*.cpp)
 add_library(fdem_lib STATIC ${FDEM_SOURCES})
 target_include_directories(fdem_lib PUBLIC src ${GMSH_INCLUDE_DIR})
 target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
-                      nlohmann_json::nlohmann_json ${GMSH_LIBRARY})
+                      nlohmann_json::nlohmann_json ${GMSH_LIBRARY} PkgConfig::FFTW3)
 target_compile_options(fdem_lib PUBLIC -Wall -Wextra $<$<CONFIG:Release>:-O3>)
 if(FDEM_NATIVE)
   target_compile_options(fdem_lib PUBLIC -march=native)
@@ -33,6 +35,11 @@ endif()
 
 add_executable(fdem apps/fdem/main.cpp)
 target_link_libraries(fdem PRIVATE fdem_lib CLI11::CLI11)
+
+# `fdem report` runs this script: from the source tree, else from beside fdem.
+set(FDEM_REPORT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/fdem_report.py)
+target_compile_definitions(fdem_lib PRIVATE FDEM_REPORT_SCRIPT="${FDEM_REPORT_SCRIPT}")
+configure_file(${FDEM_REPORT_SCRIPT} ${CMAKE_CURRENT_BINARY_DIR}/fdem_report.py COPYONLY)
 
 if(FDEM_BUILD_TESTS)
   enable_testing()

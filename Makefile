@@ -6,7 +6,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CASE ?= cases/examples/intact_plate.toml
 DEB_PACKAGES = build-essential cmake libgmsh-dev libtomlplusplus-dev libcli11-dev \
-  nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib
 
 .PHONY: deps build run test bench clean
 

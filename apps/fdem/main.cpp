@@ -4,6 +4,8 @@
 //   fdem run cases/examples/intact_plate.toml
 //   fdem run cases/examples/intact_plate.toml -o out/x --set time.duration=1e-5 --threads 2
 //   fdem mesh cases/examples/intact_plate.toml -o plate.vtu
+//   fdem sweep cases/examples/sweep_small.toml -o out/sweep_small
+//   fdem report out/sweep_small
 //   fdem --version
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -14,7 +16,9 @@
 #include "fdem/io/case.hpp"
 #include "fdem/io/vtu_writer.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/report/report.hpp"
 #include "fdem/solver/run_case.hpp"
+#include "fdem/sweep/sweep.hpp"
 
 namespace {
 
@@ -50,7 +54,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdem ") + FDEM_VERSION);
   app.require_subcommand(1);
 
-  std::string case_path, output;
+  std::string case_path, sweep_path, report_dir, output;
   std::vector<std::string> overrides;
   int threads = 0;
   bool quiet = false;
@@ -68,6 +72,13 @@ int main(int argc, char** argv) {
   mesh->add_option("-o,--output", output, "write the mesh: MESH.vtu or MESH.msh");
   mesh->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
 
+  CLI::App* sweep = app.add_subcommand("sweep", "run a grid or a list of overridden cases");
+  sweep->add_option("sweep", sweep_path, "sweep file (TOML)")->required();
+  sweep->add_option("-o,--output", output, "output folder (default: out/<sweep name>)");
+
+  CLI::App* report = app.add_subcommand("report", "figures (PNG) and index.html of a run or sweep");
+  report->add_option("outdir", report_dir, "output folder of fdem run or fdem sweep")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,6 +88,11 @@ int main(int argc, char** argv) {
 
   try {
     if (*mesh) return mesh_command(case_path, overrides, output);
+    if (*report) return fdem::write_report(report_dir);
+    if (*sweep) {
+      const fdem::Sweep s = fdem::read_sweep(sweep_path);
+      return fdem::run_sweep(s, output.empty() ? "out/" + s.name : output);
+    }
     fdem::RunOptions options;
     const fdem::Case c = fdem::read_case(case_path, overrides, &options.resolved_toml);
     options.output_dir = output.empty() ? "out/" + c.name : output;

@@ -74,6 +74,9 @@ auto fields(const ContactSpec& k) {
   return std::tie(k.penalty, k.friction, k.points_per_edge, k.surfaces, k.skin);
 }
 auto fields(const MonitorSpec& m) { return std::tie(m.crack_pairs, m.every); }
+auto fields(const AnalysisSpec& a) {
+  return std::tie(a.window, a.fundamental, a.harmonics, a.taper);
+}
 
 template <typename Spec>
 void expect_same(const std::vector<Spec>& a, const std::vector<Spec>& b) {
@@ -95,6 +98,7 @@ void expect_same(const Case& a, const Case& b) {
   expect_same(a.sensors, b.sensors);
   EXPECT_EQ(fields(a.output), fields(b.output));
   EXPECT_EQ(fields(a.monitors), fields(b.monitors));
+  EXPECT_EQ(fields(a.analysis), fields(b.analysis));
 }
 
 // ---- defaults and a valid file --------------------------------------------
@@ -108,6 +112,8 @@ TEST(CaseReader, FillsDefaults) {
   expected.base_dir = ".";
   expected.time.duration = 1e-3;
   expected.excitation.emplace_back().strain = 1e-6;
+  expected.analysis.window = {0.0, 1e-3};  // the whole run
+  expected.analysis.fundamental = 100e3;   // the excitation's frequency
   expect_same(c, expected);
   EXPECT_FALSE(c.time.dt.has_value());
 
@@ -124,6 +130,32 @@ TEST(CaseReader, FillsDefaults) {
   // Only the amplitude given is resolved.
   EXPECT_EQ(resolved.find("displacement_amplitude"), std::string::npos) << resolved;
   EXPECT_EQ(resolved.find("velocity_amplitude"), std::string::npos) << resolved;
+}
+
+TEST(CaseReader, AnalysisDefaultsFollowTheRunAndTheDrive) {
+  std::string resolved;
+  const Case c = parse(minimal + "[[excitation]]\nstrain = 1e-6\nfrequency = 50e3\n",
+                       {"time.duration=2e-3"}, &resolved);
+  EXPECT_EQ(c.analysis.window, (std::array<double, 2>{0.0, 2e-3}));
+  EXPECT_EQ(c.analysis.fundamental, 50e3);
+  EXPECT_EQ(c.analysis.harmonics, 5);
+  EXPECT_EQ(c.analysis.taper, "rectangular");
+  EXPECT_NE(resolved.find("[analysis]\nfundamental = 50000.0\nharmonics = 5\n"
+                          "taper = \"rectangular\"\nwindow = [0.0, 0.002]"),
+            std::string::npos)
+      << resolved;
+  // No excitation: no fundamental (spectra, no harmonics), and none resolved.
+  const Case free = parse(minimal, {}, &resolved);
+  EXPECT_FALSE(free.analysis.fundamental.has_value());
+  EXPECT_EQ(resolved.find("fundamental"), std::string::npos) << resolved;
+  const Case given = parse(minimal + R"(
+[analysis]
+window = [2e-4, 6e-4]
+fundamental = 1e5
+harmonics = 3
+taper = "hann"
+)");
+  EXPECT_EQ(fields(given.analysis), fields(AnalysisSpec{{2e-4, 6e-4}, 1e5, 3, "hann"}));
 }
 
 TEST(CaseReader, CrackDefaultsAreThePapersHorizontalCrack) {
@@ -375,6 +407,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"crack_pairs", "[monitors]\ncrack_pairs = 0\n",
                    "monitors.crack_pairs: must be >= 1, got 0"},
         BadSnippet{"monitors_every", "[monitors]\nevery = 0\n", "monitors.every: must be >= 1"},
+        BadSnippet{"window_order", "[analysis]\nwindow = [5e-4, 1e-4]\n",
+                   "analysis.window: must be [t0, t1] with 0 <= t0 < t1 <= time.duration = "
+                   "0.001, got [5e-04, 1e-04]"},
+        BadSnippet{"window_empty", "[analysis]\nwindow = [5e-4, 5e-4]\n", "analysis.window"},
+        BadSnippet{"window_after_run", "[analysis]\nwindow = [0, 2e-3]\n", "analysis.window"},
+        BadSnippet{"window_negative", "[analysis]\nwindow = [-1e-4, 1e-4]\n", "analysis.window"},
+        BadSnippet{"window_size", "[analysis]\nwindow = [0]\n",
+                   "analysis.window: expected an array of 2 numbers"},
+        BadSnippet{"fundamental", "[analysis]\nfundamental = 0\n",
+                   "analysis.fundamental: must be > 0"},
+        BadSnippet{"harmonics", "[analysis]\nharmonics = 0\n",
+                   "analysis.harmonics: must be >= 1, got 0"},
+        BadSnippet{"taper", "[analysis]\ntaper = \"hamming\"\n",
+                   "analysis.taper: unknown value \"hamming\" (valid: \"rectangular\", \"hann\")"},
         BadSnippet{"name_path", "name = \"../up\"\n", "name"},
         BadSnippet{"name_space", "name = \"my case\"\n", "name"}),
     [](const ::testing::TestParamInfo<BadSnippet>& info) { return info.param.label; });

@@ -102,6 +102,18 @@ struct SensorSpec {
   int every = 50;  ///< steps between samples
 };
 
+/// `[analysis]`: the spectrum window and the harmonics (SPEC 3.2, 3.3).
+struct AnalysisSpec {
+  /// [t0, t1] [s], 0 <= t0 < t1 <= time.duration; the samples with
+  /// t0 <= t < t1 are analysed. The reader fills [0, time.duration] when absent.
+  std::array<double, 2> window = {0.0, 0.0};
+  /// f [Hz], > 0; the reader fills the first excitation's frequency when
+  /// absent. Empty (no key, no excitation): spectra but no harmonics.
+  std::optional<double> fundamental;
+  int harmonics = 5;                  ///< n of A_1..A_n at k f, >= 1
+  std::string taper = "rectangular";  ///< "rectangular" (the paper's) or "hann"
+};
+
 /// `[output]`.
 struct OutputSpec {
   int fields_every = 0;   ///< steps between VTU snapshots, 0 = none
@@ -129,6 +141,7 @@ struct Case {
   OutputSpec output;
   ContactSpec contact;
   MonitorSpec monitors;
+  AnalysisSpec analysis;
 };
 
 /// Reads a case file, applies `--set key.path=value` overrides in order, and

@@ -139,6 +139,18 @@ MonitorSpec read_monitors(TomlReader r) {
   return m;
 }
 
+/// Reads [analysis] after [time] and [[excitation]], whose values give its
+/// defaults: the window [0, duration], the first excitation's frequency.
+AnalysisSpec read_analysis(TomlReader r, const Case& c) {
+  AnalysisSpec a;
+  a.window = r.numbers("window", std::array<double, 2>{0.0, c.time.duration});
+  a.fundamental = c.excitation.empty() ? r.optional_number("fundamental")
+                                       : r.number("fundamental", c.excitation[0].frequency);
+  a.harmonics = r.integer("harmonics", a.harmonics);
+  a.taper = r.string("taper", a.taper);
+  return a;
+}
+
 Case read_tables(TomlReader& r, const std::string& default_name) {
   Case c;
   c.name = r.string("name", default_name);
@@ -153,6 +165,7 @@ Case read_tables(TomlReader& r, const std::string& default_name) {
   c.sensors = read_each(r.tables("sensors"), read_sensor);
   c.monitors = read_monitors(r.table("monitors"));
   c.output = read_output(r.table("output"));
+  c.analysis = read_analysis(r.table("analysis"), c);
   return c;
 }
 
@@ -320,6 +333,18 @@ void check(const Case& c, const Checker& k) {
 
   k.at_least("output.fields_every", c.output.fields_every, 0);
   k.at_least("output.energy_every", c.output.energy_every, 1);
+
+  // The harmonics' bound by the Nyquist frequency needs the time step, so
+  // it is checked when the run is set up (check_analysis, run_analysis.hpp).
+  const AnalysisSpec& a = c.analysis;
+  k.require(0 <= a.window[0] && a.window[0] < a.window[1] && a.window[1] <= c.time.duration,
+            "analysis.window",
+            "must be [t0, t1] with 0 <= t0 < t1 <= time.duration = " +
+                format_toml_number(c.time.duration) + ", got [" + format_toml_number(a.window[0]) +
+                ", " + format_toml_number(a.window[1]) + "]");
+  if (a.fundamental) k.positive("analysis.fundamental", *a.fundamental);
+  k.at_least("analysis.harmonics", a.harmonics, 1);
+  k.one_of("analysis.taper", a.taper, {"rectangular", "hann"});
 }
 
 toml::table parse_toml(const std::string& text, const std::string& source) {

@@ -62,6 +62,12 @@ std::string format_toml_number(double value) {
   return text;
 }
 
+std::string format_toml_value(const toml::node& node) {
+  std::ostringstream os;
+  write_value(os, node);
+  return os.str();
+}
+
 std::string write_toml(const toml::table& table) {
   std::ostringstream os;
   write_table(os, table, "");

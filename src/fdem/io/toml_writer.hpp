@@ -12,6 +12,10 @@ namespace fdem {
 /// (2600.0, 0.00048, 1e-06, 1e+10).
 std::string format_toml_number(double value);
 
+/// A TOML value (not a table) as TOML text: floats as format_toml_number,
+/// arrays as `[a, b]`, strings in double quotes ("auto").
+std::string format_toml_value(const toml::node& node);
+
 /// `table` as a TOML document: at each level its plain keys first, then its
 /// sub-tables as `[a.b]`, then its arrays of tables as `[[a.c]]`; an empty
 /// array is written `key = []`. Keys are written bare, so they must be bare

@@ -57,6 +57,7 @@ CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int p
       tangent_(crack.tangent),
       every_(every),
       csv_(path, columns(pairs)),
+      window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)),
       in_contact_(std::size_t(pairs), 0) {
   if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
     throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
@@ -92,6 +93,7 @@ void CrackMonitor::observe(const Simulation& sim) {
     if (a < 0) ++in_contact_[i];
   }
   for (std::size_t i = 0; i < n; ++i) row_.push_back(difference(upper_[i], lower_[i], u, tangent_));
+  window_.add(row_[0], std::span(row_).subspan(1, 2 * n));
   double fx = 0, fy = 0;
   if (const Contact* c = sim.contact()) {
     const auto& f = c->node_force();

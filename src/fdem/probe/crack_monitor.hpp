@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fdem/io/csv_writer.hpp"
+#include "fdem/probe/window_record.hpp"
 #include "fdem/solver/simulation.hpp"
 
 namespace fdem {
@@ -23,6 +24,8 @@ struct FacePoint {
 ///   a_i = (p_up - p_low) . n,
 ///   s_i = [(p_up - p_low) - (P_up - P_low)] . t,
 ///   FN = |F . n|, FT = |F . t|, F the contact force the upper face receives.
+/// The a_i and s_i samples inside `analysis.window` are also kept in memory
+/// for the spectra.
 class CrackMonitor : public StepObserver {
  public:
   CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
@@ -37,6 +40,11 @@ class CrackMonitor : public StepObserver {
   double ft_over_fn_max() const { return ratio_max_; }
   /// Per pair: fraction of rows with a_i < 0 (the faces overlap: in contact).
   std::vector<double> contact_fraction() const;
+  /// Monitor pairs N.
+  std::size_t pair_count() const { return lower_.size(); }
+  /// The samples inside the window: channels 0..N-1 are a_1..a_N, channels
+  /// N..2N-1 are s_1..s_N [m].
+  const WindowRecord& window() const { return window_; }
 
  private:
   std::string name_;
@@ -47,6 +55,7 @@ class CrackMonitor : public StepObserver {
   int every_;
   CsvWriter csv_;
   std::vector<double> row_;
+  WindowRecord window_;
   std::vector<std::size_t> in_contact_;
   std::size_t rows_ = 0;
   double fn_max_ = 0, ft_max_ = 0, ratio_max_ = 0;

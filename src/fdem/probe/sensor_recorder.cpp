@@ -1,5 +1,6 @@
 #include "fdem/probe/sensor_recorder.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace fdem {
@@ -25,6 +26,8 @@ std::vector<std::string> columns(const std::vector<SensorPoint>& sensors) {
 
 SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path)
     : sensors_(locate_all(sim)), peak_vy_(sensors_.size(), 0.0), csv_(path, columns(sensors_)) {
+  for (const auto& s : sensors_)
+    windows_.emplace_back(sim.config().analysis.window, s.every * sim.dt(), 2);
   row_.reserve(1 + 4 * sensors_.size());
 }
 
@@ -43,6 +46,7 @@ void SensorRecorder::observe(const Simulation& sim) {
     const double vx = 0.5 * (a[0] + b[0]), vy = 0.5 * (a[1] + b[1]);
     row_.insert(row_.end(), {disp[0], disp[1], vx, vy});
     peak_vy_[i] = std::max(peak_vy_[i], std::abs(vy));
+    if (n % std::size_t(sensors_[i].every) == 0) windows_[i].add(row_[0], std::array{vx, vy});
   }
   csv_.row(row_);
 }

@@ -5,6 +5,7 @@
 
 #include "fdem/io/csv_writer.hpp"
 #include "fdem/probe/sensor.hpp"
+#include "fdem/probe/window_record.hpp"
 #include "fdem/solver/simulation.hpp"
 
 namespace fdem {
@@ -12,6 +13,8 @@ namespace fdem {
 /// Writes `t` then `S.ux,S.uy,S.vx,S.vy` for each sensor S. A row is
 /// written at every step where some sensor's `every` divides the step
 /// index, and it holds every sensor; velocities are synchronised to t^n.
+/// Each sensor's own samples (every `every` steps) inside `analysis.window`
+/// are also kept in memory for the spectra.
 class SensorRecorder : public StepObserver {
  public:
   SensorRecorder(const Simulation& sim, const std::string& path);
@@ -20,10 +23,13 @@ class SensorRecorder : public StepObserver {
   /// Largest |v_y| seen so far at sensor i [m/s].
   double peak_vy(std::size_t i) const { return peak_vy_[i]; }
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
+  /// Sensor i's samples inside the window: channel 0 is v_x, 1 is v_y [m/s].
+  const WindowRecord& window(std::size_t i) const { return windows_[i]; }
 
  private:
   std::vector<SensorPoint> sensors_;
   std::vector<double> peak_vy_;
+  std::vector<WindowRecord> windows_;
   CsvWriter csv_;
   std::vector<double> row_;
 };

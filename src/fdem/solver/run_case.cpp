@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "fdem/core/error.hpp"
 #include "fdem/io/atomic_file.hpp"
@@ -16,6 +17,7 @@
 #include "fdem/probe/crack_monitor.hpp"
 #include "fdem/probe/energy_recorder.hpp"
 #include "fdem/probe/sensor_recorder.hpp"
+#include "fdem/solver/run_analysis.hpp"
 #include "fdem/solver/simulation.hpp"
 
 namespace fdem {
@@ -32,6 +34,7 @@ struct RunState {
   std::unique_ptr<EnergyRecorder> energy;
   std::unique_ptr<FieldWriter> fields;
   std::vector<std::unique_ptr<CrackMonitor>> monitors;
+  std::optional<RunAnalysis> analysis;  ///< complete runs only
   MeshStats mesh;
   bool meshed = false;
   double wall_s = 0;
@@ -72,8 +75,18 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
         {"output", p.output}}}};
   if (r.sensors) {
     Json s = Json::object();
-    for (std::size_t i = 0; i < r.sensors->sensors().size(); ++i)
-      s[r.sensors->sensors()[i].name] = {{"vy", {{"peak", r.sensors->peak_vy(i)}}}};
+    for (std::size_t i = 0; i < r.sensors->sensors().size(); ++i) {
+      Json vy = {{"peak", r.sensors->peak_vy(i)}};
+      if (r.analysis) {
+        const RunAnalysis::Sensor& a = r.analysis->sensors[i];
+        vy["window_peak"] = a.window_peak;
+        if (c.analysis.fundamental) {
+          vy["harmonics"] = a.harmonics;
+          vy["harmonic_ratios"] = a.ratios;
+        }
+      }
+      s[r.sensors->sensors()[i].name] = {{"vy", vy}};
+    }
     j["sensors"] = s;
   }
   if (r.energy) {
@@ -89,12 +102,28 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
   }
   if (!r.monitors.empty()) {
     Json cracks = Json::object();
-    for (const auto& m : r.monitors)
-      cracks[m->name()] = {{"FN_max", m->fn_max()},
-                           {"FT_max", m->ft_max()},
-                           {"FT_over_FN_max", m->ft_over_fn_max()},
-                           {"contact_fraction", m->contact_fraction()}};
+    for (std::size_t i = 0; i < r.monitors.size(); ++i) {
+      const CrackMonitor& m = *r.monitors[i];
+      Json crack = {{"FN_max", m.fn_max()},
+                    {"FT_max", m.ft_max()},
+                    {"FT_over_FN_max", m.ft_over_fn_max()},
+                    {"contact_fraction", m.contact_fraction()}};
+      if (r.analysis && c.analysis.fundamental) {
+        crack["aperture_harmonics"] = r.analysis->cracks[i].aperture_harmonics;
+        crack["slip_harmonics"] = r.analysis->cracks[i].slip_harmonics;
+      }
+      cracks[m.name()] = crack;
+    }
     j["cracks"] = cracks;
+  }
+  if (r.analysis) {
+    const AnalysisSpec& a = c.analysis;
+    j["analysis"] = {{"window", a.window},
+                     {"fundamental", a.fundamental ? Json(*a.fundamental) : Json()},
+                     {"harmonics", a.harmonics},
+                     {"taper", a.taper},
+                     {"samples", r.analysis->sensor_samples}};
+    if (!r.monitors.empty()) j["analysis"]["monitor_samples"] = r.analysis->monitor_samples;
   }
   if (r.fields) j["output"] = {{"fields_written", r.fields->count()}};
   return j;
@@ -128,6 +157,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
         o.output_dir + "/crack_" + crack.name + ".csv"));
     sim.add_observer(r.monitors.back().get());
   }
+  check_analysis(c, sim.dt(), !r.monitors.empty());
   if (c.output.fields_every > 0) {
     r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output.fields_every);
     sim.add_observer(r.fields.get());
@@ -146,6 +176,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   }
   progress.finish();
   flush_all(r);
+  r.analysis = analyse_run(c.analysis, *r.sensors, r.monitors, o.output_dir + "/spectrum.csv");
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

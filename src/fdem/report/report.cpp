@@ -1,0 +1,54 @@
+#include "fdem/report/report.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "fdem/core/error.hpp"
+
+extern char** environ;
+
+namespace fdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* script_name = "fdem_report.py";
+
+/// The report script: in the source tree, else beside the executable.
+fs::path find_script() {
+  const fs::path source = FDEM_REPORT_SCRIPT;
+  if (fs::exists(source)) return source;
+  std::error_code ec;
+  const fs::path beside = fs::read_symlink("/proc/self/exe", ec).parent_path() / script_name;
+  if (!ec && fs::exists(beside)) return beside;
+  throw InputError(std::string("cannot find the report script ") + script_name + " (looked for " +
+                   source.string() + " and " + beside.string() + ")");
+}
+
+}  // namespace
+
+int write_report(const std::string& output_dir) {
+  if (!fs::is_directory(output_dir))
+    throw InputError("'" + output_dir + "' is not a folder: give a run or a sweep output folder");
+  if (access(report_python, X_OK) != 0)
+    throw InputError(std::string(report_python) +
+                     " not found: install python3, python3-numpy and python3-matplotlib "
+                     "(apt-get install python3-numpy python3-matplotlib)");
+  const std::string script = find_script().string();
+  std::vector<std::string> args = {report_python, script, output_dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, report_python, nullptr, nullptr, argv.data(), environ) != 0)
+    throw InputError(std::string("cannot start ") + report_python);
+  int wait_status = 0;
+  if (waitpid(pid, &wait_status, 0) != pid || !WIFEXITED(wait_status)) return exit_internal;
+  return WEXITSTATUS(wait_status);
+}
+
+}  // namespace fdem

@@ -1,0 +1,23 @@
+#pragma once
+/// \file `fdem report`: PNG figures and an index.html for a run or a sweep
+/// folder (SPEC 3.1), drawn by fdem_report.py with matplotlib.
+#include <string>
+
+namespace fdem {
+
+/// The Python the report runs with: Debian's, which has python3-numpy and
+/// python3-matplotlib (a python3 found on PATH may lack them).
+inline constexpr const char* report_python = "/usr/bin/python3";
+
+/// Runs `report_python fdem_report.py output_dir`. The script is looked up
+/// in the source tree fdem was built from (FDEM_REPORT_SCRIPT), then beside
+/// the running executable, where the build copies it.
+/// It writes `output_dir/index.html` and `output_dir/figures/*.png` (see
+/// the script's docstring for the figures). Returns the script's exit
+/// status: 0, or 2 when `output_dir` is neither a run nor a sweep folder
+/// or numpy/matplotlib are missing (the message says what to install).
+/// Throws InputError when `output_dir` is not a folder or Python or the
+/// script cannot be found.
+int write_report(const std::string& output_dir);
+
+}  // namespace fdem

@@ -1,0 +1,118 @@
+#include "fdem/solver/run_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <span>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/csv_writer.hpp"
+#include "fdem/io/toml_writer.hpp"
+#include "fdem/spectral/amplitude_spectrum.hpp"
+#include "fdem/spectral/sample_window.hpp"
+
+namespace fdem {
+
+namespace {
+
+/// Checks the analysis against one sampling, every `every` steps of dt [s];
+/// `key` names its `every` key in messages (sensors.0.every).
+void check_sampling(const AnalysisSpec& a, int every, double dt, const std::string& key) {
+  const double sample_dt = every * dt;
+  const auto [i0, i1] = grid_window(0.0, sample_dt, a.window);
+  if (i1 - i0 < 2)
+    throw InputError("analysis.window: [" + format_toml_number(a.window[0]) + ", " +
+                     format_toml_number(a.window[1]) + "] s holds " + std::to_string(i1 - i0) +
+                     " samples of " + key + " = " + std::to_string(every) + " (every " +
+                     format_toml_number(sample_dt) + " s); at least 2 are needed");
+  if (!a.fundamental) return;
+  const double highest = a.harmonics * *a.fundamental, nyquist = 0.5 / sample_dt;
+  if (!(highest < nyquist))
+    throw InputError("analysis.harmonics: " + std::to_string(a.harmonics) + " harmonics of " +
+                     format_toml_number(*a.fundamental) + " Hz reach " +
+                     format_toml_number(highest) + " Hz, not below the Nyquist frequency " +
+                     format_toml_number(nyquist) + " Hz of " + key + " = " + std::to_string(every) +
+                     " at dt = " + format_toml_number(dt) + " s; lower analysis.harmonics or " +
+                     key);
+}
+
+/// The samples of channel c of `w` that lie in range s.
+std::span<const double> in_range(const WindowRecord& w, std::size_t c, const SampleRange& s) {
+  return std::span(w.channel(c)).subspan(s.begin, s.count);
+}
+
+void write_spectrum(const std::string& path, const std::vector<SensorPoint>& sensors,
+                    const std::vector<AmplitudeSpectrum>& vy,
+                    const std::vector<AmplitudeSpectrum>& vx) {
+  std::vector<std::string> columns{"f"};
+  for (const auto& s : sensors) columns.push_back(s.name + ".vy_amp");
+  for (const auto& s : sensors) columns.push_back(s.name + ".vx_amp");
+  CsvWriter csv(path, columns);
+  std::vector<double> row;
+  for (std::size_t k = 0; k < vy[0].size(); ++k) {
+    row.assign(1, vy[0].frequency(k));
+    for (const auto& s : vy) row.push_back(s.amplitudes()[k]);
+    for (const auto& s : vx) row.push_back(s.amplitudes()[k]);
+    csv.row(row);
+  }
+  csv.flush();
+}
+
+}  // namespace
+
+void check_analysis(const Case& c, double dt, bool monitored) {
+  for (std::size_t i = 0; i < c.sensors.size(); ++i) {
+    const std::string key = "sensors." + std::to_string(i) + ".every";
+    if (c.sensors[i].every != c.sensors[0].every)
+      throw InputError(key + ": " + std::to_string(c.sensors[i].every) +
+                       " differs from sensors.0.every = " + std::to_string(c.sensors[0].every) +
+                       "; spectrum.csv has one frequency column, so every sensor samples alike");
+    check_sampling(c.analysis, c.sensors[i].every, dt, key);
+  }
+  if (monitored) check_sampling(c.analysis, c.monitors.every, dt, "monitors.every");
+}
+
+RunAnalysis analyse_run(const AnalysisSpec& a, const SensorRecorder& sensors,
+                        const std::vector<std::unique_ptr<CrackMonitor>>& monitors,
+                        const std::string& spectrum_path) {
+  const Taper taper = taper_named(a.taper);
+  RunAnalysis r;
+  std::vector<AmplitudeSpectrum> vy, vx;
+  for (std::size_t i = 0; i < sensors.sensors().size(); ++i) {
+    const WindowRecord& w = sensors.window(i);
+    const SampleRange s = select_window(w.times(), a.window);
+    vx.emplace_back(in_range(w, 0, s), s.dt, taper);
+    vy.emplace_back(in_range(w, 1, s), s.dt, taper);
+    RunAnalysis::Sensor& out = r.sensors.emplace_back();
+    out.name = sensors.sensors()[i].name;
+    for (double v : in_range(w, 1, s)) out.window_peak = std::max(out.window_peak, std::abs(v));
+    if (a.fundamental) {
+      out.harmonics = vy.back().harmonics(*a.fundamental, a.harmonics);
+      out.ratios = harmonic_ratios(out.harmonics);
+    }
+    r.sensor_samples = s.count;
+  }
+  if (!vy.empty()) write_spectrum(spectrum_path, sensors.sensors(), vy, vx);
+
+  std::vector<double> signal;
+  for (const auto& m : monitors) {
+    const WindowRecord& w = m->window();
+    const SampleRange s = select_window(w.times(), a.window);
+    r.monitor_samples = s.count;
+    RunAnalysis::Crack& out = r.cracks.emplace_back();
+    out.name = m->name();
+    if (!a.fundamental) continue;
+    const std::size_t pairs = m->pair_count();
+    for (std::size_t c = 0; c < 2 * pairs; ++c) {
+      const auto x = in_range(w, c, s);
+      const double mean = std::accumulate(x.begin(), x.end(), 0.0) / double(x.size());
+      signal.assign(x.begin(), x.end());
+      for (double& v : signal) v -= mean;
+      (c < pairs ? out.aperture_harmonics : out.slip_harmonics)
+          .push_back(AmplitudeSpectrum(signal, s.dt, taper).harmonics(*a.fundamental, a.harmonics));
+    }
+  }
+  return r;
+}
+
+}  // namespace fdem

@@ -1,0 +1,58 @@
+#pragma once
+/// \file The spectral analysis of a run (SPEC 3.3): `[analysis]` checked
+/// against the sampling before the first step, then, after a complete run,
+/// spectrum.csv and the harmonic amplitudes of summary.json.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fdem/io/case.hpp"
+#include "fdem/probe/crack_monitor.hpp"
+#include "fdem/probe/sensor_recorder.hpp"
+
+namespace fdem {
+
+/// Checks `c.analysis` against the sampling of a run with time step dt [s]
+/// (`monitored`: the mesh has crack monitors). Throws InputError naming
+///  - analysis.harmonics when n * fundamental is not below the Nyquist
+///    frequency 1 / (2 every dt) of a sensor or of the monitors;
+///  - analysis.window when it holds fewer than 2 samples of one of them;
+///  - sensors.i.every when the sensors' `every` differ (spectrum.csv has
+///    one frequency column).
+void check_analysis(const Case& c, double dt, bool monitored);
+
+/// The harmonic amplitudes of a run; empty vectors without a fundamental.
+struct RunAnalysis {
+  struct Sensor {
+    std::string name;
+    double window_peak = 0;         ///< max |v_y| inside the window [m/s]
+    std::vector<double> harmonics;  ///< A_1..A_n of v_y [m/s]
+    std::vector<double> ratios;     ///< A_k / A_1, k = 1..n
+  };
+  struct Crack {
+    std::string name;
+    /// Per monitor pair: A_1..A_n of a_i(t) - mean(a_i) and of
+    /// s_i(t) - mean(s_i) [m].
+    std::vector<std::vector<double>> aperture_harmonics, slip_harmonics;
+  };
+  std::size_t sensor_samples = 0;   ///< samples of each sensor in the window
+  std::size_t monitor_samples = 0;  ///< samples of each monitor signal in the window
+  std::vector<Sensor> sensors;
+  std::vector<Crack> cracks;
+};
+
+/// Analyses the window samples of a complete run: writes `spectrum_path`
+/// (spectrum.csv: `f`, then `S.vy_amp` for each sensor S, then `S.vx_amp`
+/// for each, single-sided amplitudes [m/s] at f_k = k / (N dt), k = 0..N/2)
+/// and returns the harmonic amplitudes at k * analysis.fundamental
+/// (AmplitudeSpectrum::harmonics). The mean of each monitor signal is
+/// removed first: a_i carries the static aperture and s_i any locked-in
+/// slip, neither of which is a harmonic, and with the Hann taper or an
+/// off-bin fundamental a large mean would leak into A_1. Throws InputError
+/// when a record does not cover the window (select_window).
+RunAnalysis analyse_run(const AnalysisSpec& analysis, const SensorRecorder& sensors,
+                        const std::vector<std::unique_ptr<CrackMonitor>>& monitors,
+                        const std::string& spectrum_path);
+
+}  // namespace fdem

@@ -1,0 +1,99 @@
+#include "fdem/sweep/sweep.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/atomic_file.hpp"
+#include "fdem/io/case.hpp"
+#include "fdem/solver/run_case.hpp"
+#include "fdem/sweep/sweep_table.hpp"
+
+namespace fdem {
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+/// The text of `path`, or nullopt when it cannot be read.
+std::optional<std::string> read_text(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return std::nullopt;
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+/// The folder's summary.json, or null when it is absent or not JSON.
+Json read_summary(const fs::path& dir) {
+  const std::optional<std::string> text = read_text(dir / "summary.json");
+  if (!text) return nullptr;
+  Json j = Json::parse(*text, nullptr, false);
+  return j.is_discarded() ? Json() : j;
+}
+
+/// A point is finished when its run completed from the same resolved case.
+bool finished(const fs::path& dir, const Json& summary, const std::string& resolved) {
+  return summary.is_object() && summary.value("complete", false) &&
+         read_text(dir / "case.resolved.toml") == resolved;
+}
+
+}  // namespace
+
+int run_sweep(const Sweep& sweep, const std::string& output_dir) {
+  std::vector<Case> cases;
+  std::vector<std::string> resolved(sweep.points.size());
+  for (std::size_t i = 0; i < sweep.points.size(); ++i) {
+    const SweepPoint& p = sweep.points[i];
+    try {
+      cases.push_back(read_case(sweep.base, point_overrides(sweep, p), &resolved[i]));
+    } catch (const InputError& e) {
+      throw InputError(sweep.source + ": point " + p.id + ": " + e.what());
+    }
+  }
+
+  std::error_code ec;
+  fs::create_directories(output_dir, ec);
+  if (ec) throw OutputError("cannot create output folder '" + output_dir + "': " + ec.message());
+  const std::string table_path = output_dir + "/sweep.csv";
+  SweepTable table(sweep);
+  write_file_atomic(table_path, table.csv());
+
+  int worst = exit_ok;
+  std::size_t skipped = 0, failed = 0;
+  const std::size_t n = sweep.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const fs::path dir = fs::path(output_dir) / sweep.points[i].id;
+    const std::string tag = "fdem sweep: [" + std::to_string(i + 1) + "/" + std::to_string(n) +
+                            "] " + sweep.points[i].id;
+    Json summary = read_summary(dir);
+    int status = exit_ok;
+    if (finished(dir, summary, resolved[i])) {
+      std::fprintf(stderr, "%s: complete, skipped\n", tag.c_str());
+      ++skipped;
+    } else {
+      std::fprintf(stderr, "%s: running\n", tag.c_str());
+      fs::remove_all(dir, ec);
+      RunOptions options;
+      options.output_dir = dir.string();
+      options.resolved_toml = resolved[i];
+      status = run_case(cases[i], options);
+      summary = read_summary(dir);
+      if (status != exit_ok) {
+        std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);
+        ++failed;
+      }
+    }
+    worst = std::max(worst, status);
+    table.record(i, status, summary);
+    write_file_atomic(table_path, table.csv());
+  }
+  std::fprintf(stderr, "fdem sweep: %zu points: %zu complete (%zu skipped), %zu failed; table %s\n",
+               n, n - failed, skipped, failed, table_path.c_str());
+  return worst;
+}
+
+}  // namespace fdem
