@@ -28,7 +28,9 @@ target_include_directories(fdem_lib PUBLIC src ${GMSH_INCLUDE_DIR})
 target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json ${GMSH_LIBRARY} PkgConfig::FFTW3)
-target_compile_options(fdem_lib PUBLIC -Wall -Wextra $<$<CONFIG:Release>:-O3>)
+# -Wno-psabi: the SIMD lanes of the element kernel never cross a library
+# boundary, so GCC's note on the AVX calling convention does not apply.
+target_compile_options(fdem_lib PUBLIC -Wall -Wextra -Wno-psabi $<$<CONFIG:Release>:-O3>)
 if(FDEM_NATIVE)
   target_compile_options(fdem_lib PUBLIC -march=native)
 endif()

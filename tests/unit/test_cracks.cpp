@@ -82,10 +82,14 @@ void expect_valid_split(const Mesh& m) {
     ASSERT_EQ(c.position.size(), c.pairs.size());
     std::set<int32_t> lower, upper;
     for (std::size_t k = 0; k < c.pairs.size(); ++k) {
-      if (k > 0) EXPECT_LT(c.position[k - 1], c.position[k]);
+      if (k > 0) {
+        EXPECT_LT(c.position[k - 1], c.position[k]);
+      }
       const auto [l, u] = c.pairs[k];
       // Only an end of the crack may be a shared tip.
-      if (k > 0 && k + 1 < c.pairs.size()) EXPECT_NE(l, u) << k;
+      if (k > 0 && k + 1 < c.pairs.size()) {
+        EXPECT_NE(l, u) << k;
+      }
       if (l == u) continue;
       lower.insert(l);
       upper.insert(u);
@@ -107,7 +111,9 @@ void expect_valid_split(const Mesh& m) {
       ASSERT_EQ(b.edges.size() + 1, c.pairs.size()) << face;
       for (std::size_t k = 0; k < b.edges.size(); ++k) {
         EXPECT_GT(sense * (along(m, c, b.edges[k][1]) - along(m, c, b.edges[k][0])), 0) << face;
-        if (k > 0) EXPECT_EQ(b.edges[k][0], b.edges[k - 1][1]) << face;
+        if (k > 0) {
+          EXPECT_EQ(b.edges[k][0], b.edges[k - 1][1]) << face;
+        }
       }
     }
     EXPECT_FALSE(m.boundaries.count("crack:" + c.name));
@@ -288,8 +294,12 @@ TEST(Cracks, SurfaceBreakingCrackHasOneTipAndSplitsItsSide) {
   EXPECT_EQ(left.nodes.size(), left.edges.size() + 2);  // two polylines, one name
   for (const auto& e : left.edges) {                    // each edge has both nodes on one side
     EXPECT_EQ(m.x[e[0]], 0.0);
-    if (e[0] == u || e[1] == u) EXPECT_GT(m.y[e[0]] + m.y[e[1]], 2 * 25e-3);
-    if (e[0] == l || e[1] == l) EXPECT_LT(m.y[e[0]] + m.y[e[1]], 2 * 25e-3);
+    if (e[0] == u || e[1] == u) {
+      EXPECT_GT(m.y[e[0]] + m.y[e[1]], 2 * 25e-3);
+    }
+    if (e[0] == l || e[1] == l) {
+      EXPECT_LT(m.y[e[0]] + m.y[e[1]], 2 * 25e-3);
+    }
   }
   EXPECT_FALSE(m.regions.count("body1"));
 }

@@ -57,8 +57,7 @@ CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int p
       tangent_(crack.tangent),
       every_(every),
       csv_(path, columns(pairs)),
-      window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)),
-      in_contact_(std::size_t(pairs), 0) {
+      window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)) {
   if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
     throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
   const Mesh& m = sim.mesh();
@@ -88,9 +87,7 @@ void CrackMonitor::observe(const Simulation& sim) {
   // precomputed, so an aperture of 5e-8 m keeps its digits next to
   // coordinates of 1e-2 m.
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = gap0_[i] + difference(upper_[i], lower_[i], u, normal_);
-    row_.push_back(a);
-    if (a < 0) ++in_contact_[i];
+    row_.push_back(gap0_[i] + difference(upper_[i], lower_[i], u, normal_));
   }
   for (std::size_t i = 0; i < n; ++i) row_.push_back(difference(upper_[i], lower_[i], u, tangent_));
   window_.add(row_[0], std::span(row_).subspan(1, 2 * n));
@@ -107,7 +104,6 @@ void CrackMonitor::observe(const Simulation& sim) {
   row_.push_back(fn);
   row_.push_back(ft);
   csv_.row(row_);
-  ++rows_;
   fn_max_ = std::max(fn_max_, fn);
   ft_max_ = std::max(ft_max_, ft);
   if (fn > 0) ratio_max_ = std::max(ratio_max_, ft / fn);
@@ -115,7 +111,12 @@ void CrackMonitor::observe(const Simulation& sim) {
 
 std::vector<double> CrackMonitor::contact_fraction() const {
   std::vector<double> f;
-  for (std::size_t c : in_contact_) f.push_back(rows_ ? double(c) / double(rows_) : 0.0);
+  const std::size_t samples = window_.times().size();
+  for (std::size_t i = 0; i < lower_.size(); ++i) {
+    const auto& a = window_.channel(i);
+    const auto touching = std::count_if(a.begin(), a.end(), [](double x) { return x < 0; });
+    f.push_back(samples ? double(touching) / double(samples) : 0.0);
+  }
   return f;
 }
 

@@ -38,7 +38,8 @@ class CrackMonitor : public StepObserver {
   double ft_max() const { return ft_max_; }
   /// Largest FT / FN over the rows with FN > 0.
   double ft_over_fn_max() const { return ratio_max_; }
-  /// Per pair: fraction of rows with a_i < 0 (the faces overlap: in contact).
+  /// Per pair: fraction of the analysis window's samples with a_i < 0 (the
+  /// faces overlap: in contact), SPEC 3.3.
   std::vector<double> contact_fraction() const;
   /// Monitor pairs N.
   std::size_t pair_count() const { return lower_.size(); }
@@ -56,8 +57,6 @@ class CrackMonitor : public StepObserver {
   CsvWriter csv_;
   std::vector<double> row_;
   WindowRecord window_;
-  std::vector<std::size_t> in_contact_;
-  std::size_t rows_ = 0;
   double fn_max_ = 0, ft_max_ = 0, ratio_max_ = 0;
 };
 
