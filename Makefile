@@ -24,7 +24,8 @@ build: deps
 
 run: build
 	$(BUILD)/fdem run $(CASE) -o out/default
-	@echo "results: out/default (sensors.csv, energy.csv, summary.json)"
+	$(BUILD)/fdem report out/default
+	@echo "results: out/default (sensors.csv, spectrum.csv, summary.json; figures in out/default/index.html)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
