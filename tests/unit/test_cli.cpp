@@ -1,7 +1,6 @@
 // The fdem program as outside tools meet it (SPEC 3): exit statuses,
 // messages that name the key, and the output folder.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,39 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/run_fdem.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string err;  ///< stderr
-};
+using fdem::test::Result;
+using fdem::test::fdem;
+using fdem::test::read;
 
-/// Runs `fdem <args>` and captures its exit status and stderr.
-Result fdem(const std::string& args) {
-  const std::string cmd = std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fdem_cli_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return fdem::test::scratch_dir("fdem_cli_" + name); }
 
 const std::string kSmall = std::string(FDEM_TEST_DATA) + "/small_plate.toml";
 

@@ -1,7 +1,6 @@
 // fdem sweep: the sweep file, the points it makes, and the program's
 // contract: one row per point, resume, the same numbers as single runs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <charconv>
 #include <cstdio>
@@ -15,42 +14,19 @@
 #include "fdem/sweep/sweep_file.hpp"
 #include "fdem/sweep/sweep_table.hpp"
 
+#include "support/run_fdem.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string err;  ///< stderr
-};
-
-/// Runs `fdem <args>` and captures its exit status and stderr.
-Result fdem(const std::string& args) {
-  const std::string cmd = std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fdem::test::Result;
+using fdem::test::fdem;
+using fdem::test::read;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fdem_sweep_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return fdem::test::scratch_dir("fdem_sweep_" + name); }
 
 const fs::path kSmall = fs::path(FDEM_TEST_DATA) / "small_plate.toml";
 
