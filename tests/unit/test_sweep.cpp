@@ -26,7 +26,11 @@ using fdem::test::read;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-fs::path scratch(const std::string& name) { return fdem::test::scratch_dir("fdem_sweep_" + name); }
+fs::path scratch(const std::string& name) {
+  const fs::path d = fdem::test::scratch_dir("fdem_sweep_" + name);
+  fs::create_directories(d);
+  return d;
+}
 
 const fs::path kSmall = fs::path(FDEM_TEST_DATA) / "small_plate.toml";
 
