@@ -36,11 +36,6 @@ class BoundaryConditions {
 
   /// Prescribed degrees of freedom (2 node + component), sorted.
   const std::vector<int32_t>& prescribed_dofs() const { return dofs_; }
-  /// Degrees of freedom that carry a traction load, sorted; a dof appears
-  /// once per distinct ramp time.
-  const std::vector<int32_t>& loaded_dofs() const { return loaded_dofs_; }
-  /// Waveforms of the excitations, in case order.
-  const std::vector<Waveform>& waveforms() const { return waveforms_; }
 
  private:
   /// Ramp factor of loaded dof k at time t: min(t / ramp, 1), 1 without ramp.
