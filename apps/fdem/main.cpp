@@ -25,7 +25,12 @@ namespace {
 int mesh_command(const std::string& case_path, const std::vector<std::string>& overrides,
                  const std::string& output) {
   const fdem::Case c = fdem::read_case(case_path, overrides, nullptr);
-  const fdem::Mesh mesh = fdem::build_mesh(c);
+  fdem::Mesh mesh;
+  try {
+    mesh = fdem::build_mesh(c);
+  } catch (const fdem::InputError& e) {
+    throw fdem::InputError(fdem::with_source(c.source, e.what()));
+  }
   const fdem::MeshStats s = fdem::mesh_stats(mesh);
   std::printf("nodes          %zu\nelements       %zu\nmin altitude   %.6g m\n", s.nodes,
               s.elements, s.min_altitude);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/key_suggestion.hpp"
 
 namespace fdem {
 
@@ -12,9 +13,15 @@ const Boundary& find_boundary(const Mesh& mesh, const std::string& name, const s
   const auto it = mesh.boundaries.find(name);
   if (it != mesh.boundaries.end()) return it->second;
   std::string known;
-  for (const auto& [n, b] : mesh.boundaries) known += (known.empty() ? "" : ", ") + n;
-  throw InputError(key + ": unknown boundary '" + name + "' (the mesh has: " +
-                   (known.empty() ? "none" : known) + ")");
+  std::vector<std::string> names;
+  for (const auto& [n, b] : mesh.boundaries) {
+    known += (known.empty() ? "" : ", ") + n;
+    names.push_back(n);
+  }
+  const auto guess = nearest_key(name, names);
+  throw InputError(key + ": unknown boundary '" + name + "'" +
+                   (guess ? " (did you mean '" + *guess + "'?)" : "") +
+                   " (the mesh has: " + (known.empty() ? "none" : known) + ")");
 }
 
 namespace {

@@ -34,4 +34,12 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `message` prefixed by "source: " unless it starts with `source` already:
+/// errors found past the case reader (mesh, boundary, sensor) name the key,
+/// and the prefix names the case file too (SPEC 3.1).
+inline std::string with_source(const std::string& source, const std::string& message) {
+  if (source.empty() || message.rfind(source, 0) == 0) return message;
+  return source + ": " + message;
+}
+
 }  // namespace fdem

@@ -199,11 +199,7 @@ int run_case(const Case& c, const RunOptions& o) {
                        : dynamic_cast<const InstabilityError*>(&e) ? exit_unstable
                        : dynamic_cast<const OutputError*>(&e)      ? exit_io
                                                                    : exit_internal;
-    // Input errors found past the reader (boundary, region, sensor, dt)
-    // name the key; prefixed with the case file, they name the file too.
-    std::string message = e.what();
-    if (status == exit_bad_input && !c.source.empty() && message.rfind(c.source, 0) != 0)
-      message = c.source + ": " + message;
+    const std::string message = status == exit_bad_input ? with_source(c.source, e.what()) : e.what();
     std::fprintf(stderr, "fdem: %s\n", message.c_str());
     // Flush what was recorded so the files end on whole rows, then mark
     // the summary incomplete. Writing may itself fail (full disk): the
