@@ -96,13 +96,21 @@ void check_and_orient(Mesh& mesh, const std::string& source) {
   }
   mesh.x.resize(kept);
   mesh.y.resize(kept);
+  renumber_nodes(mesh, new_index);
+}
+
+void renumber_nodes(Mesh& mesh, const std::vector<int32_t>& new_index) {
   for (auto& t : mesh.triangles)
-    for (auto& a : t) a = new_index[a];
-  for (auto& [name, boundary] : mesh.boundaries) {
-    for (auto& edge : boundary.edges)
-      for (auto& a : edge) a = new_index[a];
-    for (auto& a : boundary.nodes) a = new_index[a];
+    for (auto& n : t) n = new_index[n];
+  for (auto& [name, b] : mesh.boundaries) {
+    for (auto& e : b.edges)
+      for (auto& n : e) n = new_index[n];
+    for (auto& n : b.nodes) n = new_index[n];
+    std::sort(b.nodes.begin(), b.nodes.end());
   }
+  for (auto& crack : mesh.cracks)
+    for (auto& p : crack.pairs)
+      for (auto& n : p) n = new_index[n];
 }
 
 // quality = 4 sqrt(3) A / (l0^2 + l1^2 + l2^2), 1 for an equilateral triangle.

@@ -65,6 +65,11 @@ struct MeshStats {
 /// Throws InputError.
 void check_and_orient(Mesh& mesh, const std::string& source);
 
+/// Replaces every node index n in the triangles, boundaries and cracks by
+/// new_index[n] (the coordinates are the caller's to move), and re-sorts the
+/// boundaries' node lists.
+void renumber_nodes(Mesh& mesh, const std::vector<int32_t>& new_index);
+
 /// Computes the statistics of an oriented mesh.
 MeshStats mesh_stats(const Mesh& mesh);
 

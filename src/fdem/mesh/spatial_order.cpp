@@ -39,17 +39,7 @@ void order_spatially(Mesh& mesh) {
   }
   mesh.x = std::move(x);
   mesh.y = std::move(y);
-  for (auto& t : mesh.triangles)
-    for (auto& n : t) n = new_node[n];
-  for (auto& [name, b] : mesh.boundaries) {
-    for (auto& e : b.edges)
-      for (auto& n : e) n = new_node[n];
-    for (auto& n : b.nodes) n = new_node[n];
-    std::sort(b.nodes.begin(), b.nodes.end());
-  }
-  for (auto& crack : mesh.cracks)
-    for (auto& p : crack.pairs)
-      for (auto& n : p) n = new_node[n];
+  renumber_nodes(mesh, new_node);
 
   const auto element_order = sorted_by_position(mesh.element_count(), [&](int32_t e) {
     const auto& t = mesh.triangles[e];
