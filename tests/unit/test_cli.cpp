@@ -87,6 +87,31 @@ TEST(Run, WritesTheOutputContract) {
   EXPECT_GT(s["sensors"]["s"]["vy"]["peak"].get<double>(), 0.0);
 }
 
+// output.fields_window keeps only the snapshots with t0 <= t < t1 (the
+// paper's Fig. 5 shows one cycle of a 52 ms run); a window outside the run
+// is refused naming the key.
+TEST(Run, FieldsWindowKeepsOnlyItsSnapshots) {
+  const fs::path out = scratch("fields_window");
+  const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() +
+                        " --set output.fields_every=10 --set time.duration=4e-6" +
+                        " --set output.fields_window=[1e-6,2e-6]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(read(out / "summary.json"));
+  const double dt = s["time"]["dt"].get<double>();
+  std::size_t expected = 0;
+  for (std::size_t n = 0; n < s["time"]["steps"].get<std::size_t>(); n += 10)
+    if (double(n) * dt >= 1e-6 && double(n) * dt < 2e-6) ++expected;
+  ASSERT_GT(expected, 0u);
+  std::size_t written = 0;
+  for (const auto& entry : fs::directory_iterator(out / "fields")) written += entry.is_regular_file();
+  EXPECT_EQ(written, expected);
+
+  const Result bad = fdem("run " + kSmall + " --quiet -o " + out.string() +
+                          " --set time.duration=4e-6 --set output.fields_window=[1e-6,5e-6]");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("output.fields_window"), std::string::npos) << bad.err;
+}
+
 // An unstable run stops with exit 3; the files written so far stay valid:
 // whole CSV rows and a summary marked incomplete that names the step.
 TEST(Run, InstabilityExitsThreeAndKeepsValidFiles) {
@@ -169,9 +194,13 @@ TEST(Run, CrackedPlateWritesMonitorsAndContactFields) {
   const auto s = nlohmann::json::parse(read(out / "summary.json"));
   EXPECT_GT(s["mesh"]["contact_elements"].get<int>(), 0);
   const auto& crack = s["cracks"]["mid"];
-  for (const char* key : {"FN_max", "FT_max", "FT_over_FN_max", "contact_fraction"})
+  for (const char* key : {"FN_max", "FT_max", "FT_over_FN_max", "contact_fraction", "contact"})
     EXPECT_TRUE(crack.contains(key)) << key;
   EXPECT_EQ(crack["contact_fraction"].size(), 5u);
+  // The extent class follows from the per-pair fractions.
+  std::size_t touching = 0;
+  for (const auto& f : crack["contact_fraction"]) touching += f.get<double>() > 0;
+  EXPECT_EQ(crack["contact"], touching == 0 ? "none" : touching == 5 ? "full" : "partial");
   // The wave reaches the closed crack within the run and presses it.
   EXPECT_GT(crack["FN_max"].get<double>(), 0.0);
   // Coulomb: friction never exceeds mu = 1 times the normal force.

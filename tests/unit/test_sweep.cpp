@@ -154,12 +154,13 @@ TEST(SweepTable, PendingRowsMergedColumnsAndQuoting) {
   table.record(0, 3, nlohmann::ordered_json::parse(R"({"performance": {"wall_s": 0.5}})"));
   table.record(1, 0, nlohmann::ordered_json::parse(R"({
       "sensors": {"s": {"vy": {"harmonics": [0.25, 0.1]}}, "t": {"vy": {"peak": 9}}},
-      "cracks": {"k": {"FN_max": 2.0, "FT_max": 0.5, "contact_fraction": [1, 0]}},
+      "cracks": {"k": {"contact": "partial", "FN_max": 2.0, "FT_max": 0.5,
+                       "contact_fraction": [1, 0]}},
       "performance": {"wall_s": 0.25}})"));
   EXPECT_EQ(table.csv(),
-            "point,time.dt,status,exit,s.vy.A1,s.vy.A2,s.vy.A2/A1,k.FN_max,k.FT_max,wall_s\n"
-            "p000_dt=auto,\"\"\"auto\"\"\",failed,3,,,,,,0.5\n"
-            "p001_dt=1e-09,1e-09,complete,0,0.25,0.1,0.4,2,0.5,0.25\n");
+            "point,time.dt,status,exit,s.vy.A1,s.vy.A2,s.vy.A2/A1,k.contact,k.FN_max,k.FT_max,wall_s\n"
+            "p000_dt=auto,\"\"\"auto\"\"\",failed,3,,,,,,,0.5\n"
+            "p001_dt=1e-09,1e-09,complete,0,0.25,0.1,0.4,partial,2,0.5,0.25\n");
 }
 
 // ---- the program -----------------------------------------------------------

@@ -117,6 +117,9 @@ struct AnalysisSpec {
 /// `[output]`.
 struct OutputSpec {
   int fields_every = 0;   ///< steps between VTU snapshots, 0 = none
+  /// [t0, t1] [s]: snapshots only at t0 <= t < t1 (the paper's Fig. 5 shows
+  /// one cycle); the reader fills [0, time.duration] when absent.
+  std::array<double, 2> fields_window = {0.0, 0.0};
   int energy_every = 50;  ///< steps between energy.csv rows
 };
 

@@ -119,9 +119,11 @@ SensorSpec read_sensor(TomlReader r) {
   return s;
 }
 
-OutputSpec read_output(TomlReader r) {
+/// Reads [output] after [time], whose duration is the fields window's default.
+OutputSpec read_output(TomlReader r, const Case& c) {
   OutputSpec o;
   o.fields_every = r.integer("fields_every", o.fields_every);
+  o.fields_window = r.numbers("fields_window", std::array<double, 2>{0.0, c.time.duration});
   o.energy_every = r.integer("energy_every", o.energy_every);
   return o;
 }
@@ -164,7 +166,7 @@ Case read_tables(TomlReader& r, const std::string& default_name) {
   c.time = read_time(r.table("time"));
   c.sensors = read_each(r.tables("sensors"), read_sensor);
   c.monitors = read_monitors(r.table("monitors"));
-  c.output = read_output(r.table("output"));
+  c.output = read_output(r.table("output"), c);
   c.analysis = read_analysis(r.table("analysis"), c);
   return c;
 }
@@ -191,6 +193,13 @@ class Checker {
   void at_least(const std::string& key, int value, int least) const {
     require(value >= least, key,
             "must be >= " + std::to_string(least) + ", got " + std::to_string(value));
+  }
+  /// A time window [t0, t1] inside the run.
+  void window(const std::string& key, const std::array<double, 2>& w, double duration) const {
+    require(0 <= w[0] && w[0] < w[1] && w[1] <= duration, key,
+            "must be [t0, t1] with 0 <= t0 < t1 <= time.duration = " +
+                format_toml_number(duration) + ", got [" + format_toml_number(w[0]) + ", " +
+                format_toml_number(w[1]) + "]");
   }
   void one_of(const std::string& key, const std::string& value,
               std::initializer_list<const char*> choices) const {
@@ -333,15 +342,12 @@ void check(const Case& c, const Checker& k) {
 
   k.at_least("output.fields_every", c.output.fields_every, 0);
   k.at_least("output.energy_every", c.output.energy_every, 1);
+  k.window("output.fields_window", c.output.fields_window, c.time.duration);
 
   // The harmonics' bound by the Nyquist frequency needs the time step, so
   // it is checked when the run is set up (check_analysis, run_analysis.hpp).
   const AnalysisSpec& a = c.analysis;
-  k.require(0 <= a.window[0] && a.window[0] < a.window[1] && a.window[1] <= c.time.duration,
-            "analysis.window",
-            "must be [t0, t1] with 0 <= t0 < t1 <= time.duration = " +
-                format_toml_number(c.time.duration) + ", got [" + format_toml_number(a.window[0]) +
-                ", " + format_toml_number(a.window[1]) + "]");
+  k.window("analysis.window", a.window, c.time.duration);
   if (a.fundamental) k.positive("analysis.fundamental", *a.fundamental);
   k.at_least("analysis.harmonics", a.harmonics, 1);
   k.one_of("analysis.taper", a.taper, {"rectangular", "hann"});

@@ -7,15 +7,17 @@
 
 namespace fdem {
 
-FieldWriter::FieldWriter(const std::string& output_dir, int every)
-    : dir_(output_dir), every_(std::size_t(every)), series_(output_dir + "/fields.pvd") {
+FieldWriter::FieldWriter(const std::string& output_dir, const OutputSpec& spec)
+    : dir_(output_dir), every_(std::size_t(spec.fields_every)), window_(spec.fields_window),
+      series_(output_dir + "/fields.pvd") {
   std::error_code ec;
   std::filesystem::create_directories(dir_ + "/fields", ec);
   if (ec) throw OutputError("cannot create '" + dir_ + "/fields': " + ec.message());
 }
 
 void FieldWriter::observe(const Simulation& sim) {
-  if (sim.step_index() % every_ != 0) return;
+  if (sim.step_index() % every_ != 0 || sim.time() < window_[0] || sim.time() >= window_[1])
+    return;
   char name[64];
   std::snprintf(name, sizeof name, "fields/fields_%09zu.vtu", sim.step_index());
   sim.synchronised_velocity(velocity_);

@@ -8,14 +8,14 @@
 
 namespace fdem {
 
-/// Every `output.fields_every` steps writes `fields/fields_<step>.vtu` with
+/// Every `output.fields_every` steps inside `output.fields_window` writes `fields/fields_<step>.vtu` with
 /// point fields displacement [m], velocity [m/s] and, with contact,
 /// contact_force [N/m] and in_contact (0/1), and the cell field stress
 /// (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
 class FieldWriter : public StepObserver {
  public:
   /// `output_dir` must exist; the `fields` folder is created.
-  FieldWriter(const std::string& output_dir, int every);
+  FieldWriter(const std::string& output_dir, const OutputSpec& spec);
   void observe(const Simulation& sim) override;
   /// Number of snapshots written.
   std::size_t count() const { return count_; }
@@ -23,6 +23,7 @@ class FieldWriter : public StepObserver {
  private:
   std::string dir_;
   std::size_t every_;
+  std::array<double, 2> window_;  ///< t0 <= t < t1 [s]
   PvdSeries series_;
   std::size_t count_ = 0;
   std::vector<double> velocity_, stress_, in_contact_;

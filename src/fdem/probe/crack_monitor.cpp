@@ -120,4 +120,11 @@ std::vector<double> CrackMonitor::contact_fraction() const {
   return f;
 }
 
+std::string CrackMonitor::contact_extent() const {
+  const std::vector<double> f = contact_fraction();
+  const auto touching = std::count_if(f.begin(), f.end(), [](double x) { return x > 0; });
+  if (touching == 0) return "none";
+  return std::size_t(touching) == f.size() ? "full" : "partial";
+}
+
 }  // namespace fdem

@@ -41,6 +41,10 @@ class CrackMonitor : public StepObserver {
   /// Per pair: fraction of the analysis window's samples with a_i < 0 (the
   /// faces overlap: in contact), SPEC 3.3.
   std::vector<double> contact_fraction() const;
+  /// How much of the crack closes during the window, the paper's Fig. 10
+  /// classes: "none" (no pair in contact at any window sample), "full"
+  /// (every pair in contact at some sample), "partial" (the rest).
+  std::string contact_extent() const;
   /// Monitor pairs N.
   std::size_t pair_count() const { return lower_.size(); }
   /// The samples inside the window: channels 0..N-1 are a_1..a_N, channels

@@ -107,7 +107,8 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
       Json crack = {{"FN_max", m.fn_max()},
                     {"FT_max", m.ft_max()},
                     {"FT_over_FN_max", m.ft_over_fn_max()},
-                    {"contact_fraction", m.contact_fraction()}};
+                    {"contact_fraction", m.contact_fraction()},
+                    {"contact", m.contact_extent()}};
       if (r.analysis && c.analysis.fundamental) {
         crack["aperture_harmonics"] = r.analysis->cracks[i].aperture_harmonics;
         crack["slip_harmonics"] = r.analysis->cracks[i].slip_harmonics;
@@ -159,7 +160,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   }
   check_analysis(c, sim.dt(), !r.monitors.empty());
   if (c.output.fields_every > 0) {
-    r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output.fields_every);
+    r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output);
     sim.add_observer(r.fields.get());
   }
   write_summary(o.output_dir, c, r, false, "");

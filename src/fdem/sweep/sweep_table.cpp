@@ -55,6 +55,7 @@ void SweepTable::record(std::size_t index, int status, const Json& summary) {
   row.cells.clear();
   const auto add = [&](const std::string& column, const Json* value) {
     if (value && value->is_number()) row.cells.emplace_back(column, shortest(value->get<double>()));
+    if (value && value->is_string()) row.cells.emplace_back(column, value->get<std::string>());
   };
   const Json* sensors = find(summary, {"sensors"});
   if (sensors && sensors->is_object() && !sensors->empty()) {
@@ -76,7 +77,7 @@ void SweepTable::record(std::size_t index, int status, const Json& summary) {
   const Json* cracks = find(summary, {"cracks"});
   if (cracks && cracks->is_object())
     for (const auto& [c, values] : cracks->items())
-      for (const char* key : {"FN_max", "FT_max", "FT_over_FN_max"})
+      for (const char* key : {"contact", "FN_max", "FT_max", "FT_over_FN_max"})
         add(c + "." + key, find(values, {key}));
   add("wall_s", find(summary, {"performance", "wall_s"}));
 }
