@@ -36,7 +36,7 @@ def main() -> int:
     ks = range(1, a.harmonics + 1)
     print("t_end_s " + " ".join(f"A{k}" for k in ks) + " " + " ".join(f"A{k}/A1" for k in ks if k > 1))
     end = a.width
-    while end <= t[-1] + 0.5 * (t[1] - t[0]):
+    while end <= t[-1] + 1.01 * (t[1] - t[0]):
         sel = (t >= end - a.width - 1e-12) & (t < end - 1e-12)
         amps = [2.0 / sel.sum() * abs(np.sum(x[sel] * np.exp(-2j * np.pi * k * a.fundamental * t[sel])))
                 for k in ks]

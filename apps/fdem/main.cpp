@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = app.add_subcommand("sweep", "run a grid or a list of overridden cases");
   sweep->add_option("sweep", sweep_path, "sweep file (TOML)")->required();
   sweep->add_option("-o,--output", output, "output folder (default: out/<sweep name>)");
+  sweep->add_option("--set", overrides,
+                    "override a key of every point: key.path=value (after the file's set)");
 
   CLI::App* report = app.add_subcommand("report", "figures (PNG) and index.html of a run or sweep");
   report->add_option("outdir", report_dir, "output folder of fdem run or fdem sweep")->required();
@@ -95,7 +97,8 @@ int main(int argc, char** argv) {
     if (*mesh) return mesh_command(case_path, overrides, output);
     if (*report) return fdem::write_report(report_dir);
     if (*sweep) {
-      const fdem::Sweep s = fdem::read_sweep(sweep_path);
+      fdem::Sweep s = fdem::read_sweep(sweep_path);
+      s.set.insert(s.set.end(), overrides.begin(), overrides.end());
       return fdem::run_sweep(s, output.empty() ? "out/" + s.name : output);
     }
     fdem::RunOptions options;
