@@ -1,10 +1,17 @@
 # Entry points for a fresh Debian 12 machine (run as root, or with sudo).
-#   make run    install missing packages, build, run the default case
+#   make run    install missing packages, build, run the main job: the paper's
+#               figures, shortened (cases/paper/README.md), and their report
 #   make test   install missing packages, build, run every test through ctest
 #   make bench  build and run the benchmarks
 BUILD ?= build
 JOBS ?= $(shell nproc)
-CASE ?= cases/examples/intact_plate.toml
+OUT ?= out/paper
+# The shortened variant of every paper case: A1..A3 within 2% of a 1 ms run
+# (cases/paper/README.md); the case files themselves keep the paper's 52 ms.
+PAPER_SHORT = --set 'time.dt="auto"' --set time.duration=0.6e-3 \
+  --set 'analysis.window=[0.4e-3, 0.6e-3]' --set 'analysis.taper="hann"' \
+  --set 'output.fields_window=[0.59e-3, 0.6e-3]'
+PAPER_SWEEPS = fig04_matrix fig05_snapshots fig10_12_horizontal fig11_13_inclined
 DEB_PACKAGES = build-essential cmake libgmsh-dev libtomlplusplus-dev libcli11-dev \
   nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib
 
@@ -23,9 +30,11 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	$(BUILD)/fdem run $(CASE) -o out/default
-	$(BUILD)/fdem report out/default
-	@echo "results: out/default (sensors.csv, spectrum.csv, summary.json; figures in out/default/index.html)"
+	@for s in $(PAPER_SWEEPS); do \
+	  $(BUILD)/fdem sweep cases/paper/$$s.toml -o $(OUT)/$$s $(PAPER_SHORT) || exit $$?; \
+	done
+	$(BUILD)/fdem report $(OUT)
+	@echo "results: $(OUT)/index.html (one sweep per figure; sweep.csv and every run's folder inside)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

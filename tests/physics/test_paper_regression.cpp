@@ -1,7 +1,9 @@
 // Shortened regressions of the paper's cases (issue 4): cases/paper/horizontal.toml
 // itself, with the calibrated damping, on a 1.5 mm mesh (about 1,300
 // triangles instead of 12,900) for 0.6 ms with the spectrum over 0.4-0.6 ms
-// (20 cycles). With eta = 2900 Pa s the start-up transient decays in about
+// (20 cycles, Hann taper: at the auto dt the window is no whole number of
+// sample spacings, and with the rectangular taper the cut cycle leaks a
+// floor of A2/A1 ~ 3e-3 onto every harmonic). With eta = 2900 Pa s the start-up transient decays in about
 // 0.1 ms (damping ratio 0.085 at 100 kHz), so this window is already the
 // steady state; on the paper's mesh the same window gives A1..A3 within 2%
 // of a 1 ms run (cases/paper/README.md). The coarse mesh still has 13
@@ -42,7 +44,8 @@ fs::path run_paper(const std::string& name, const std::string& sets) {
   const test::Result r = fdem(
       "run " + paper + " --quiet -o " + out.string() +
       " --set geometry.mesh_size=1.5e-3 --set time.dt='\"auto\"' --set time.duration=0.6e-3" +
-      " --set analysis.window=[0.4e-3,0.6e-3] --set analysis.harmonics=3" +
+      " --set analysis.window=[0.4e-3,0.6e-3] --set analysis.taper='\"hann\"'" +
+      " --set analysis.harmonics=3" +
       " --set sensors.0.every=10 --set monitors.every=10 " + sets);
   EXPECT_EQ(r.status, 0) << r.err;
   return out;
@@ -55,12 +58,9 @@ double ratio(const Json& s, int k) {
   return a[k - 1].get<double>() / a[0].get<double>();
 }
 
-// The intact plate at eps = 1e-6: below the bulk's geometric bound (measured
-// 2.2e-4). It samples every step: at its auto dt of 1e-7 s, every 10 steps is
-// under 10 samples a cycle, and the mesh-frequency ringing aliases onto 2f, 3f.
+// The intact plate at eps = 1e-6: below the bulk's geometric bound.
 TEST(PaperRegression, IntactPlateHasNoHarmonics) {
-  const Json s = summary_of(run_paper("intact", "--set geometry.cracks.0.enabled=false"
-                                                " --set sensors.0.every=1"));
+  const Json s = summary_of(run_paper("intact", "--set geometry.cracks.0.enabled=false"));
   EXPECT_FALSE(s.contains("cracks"));
   EXPECT_LT(ratio(s, 2), kNoHarmonics);
   EXPECT_LT(ratio(s, 3), kNoHarmonics);

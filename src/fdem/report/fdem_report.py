@@ -16,7 +16,12 @@ and OUTDIR/index.html shows them with the numbers of summary.json.
 
 A sweep folder (sweep.csv, from `fdem sweep`) gets a run report in every point's
 folder, figures/spectra.png (the first sensor's spectrum of every point together)
-and an index.html with the table, linked to the points' reports.
+and an index.html with the table, linked to the points' reports; with two or
+more points that have snapshots, also figures/fields.png (a row per point, one
+colour scale: the paper's Fig. 5).
+
+A folder of such folders (what `make run` writes: one sweep per figure) gets a
+report in each and an index.html linking them with their spectra.
 
 Exit status: 0; 2 when OUTDIR is neither kind of folder, or numpy or matplotlib
 is missing.
@@ -313,6 +318,18 @@ def snapshots(run):
     return series
 
 
+def plot_fields_row(axes, shots, meshes, limit):
+    """One row of v_y snapshots on the deformed mesh; returns the last image."""
+    for ax, (t, _), (xy, cells, v) in zip(axes, shots, meshes):
+        image = ax.tripcolor(xy[:, 0] * 1e3, xy[:, 1] * 1e3, cells, v[:, 1], shading="gouraud",
+                             cmap="RdBu_r", vmin=-limit, vmax=limit)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [mm]")
+        ax.set_title(f"t = {t * 1e3:.4g} ms" if t is not None else "", fontsize=9)
+    axes[0].set_ylabel("y [mm]")
+    return image
+
+
 def fields_figure(run):
     shots = snapshots(run)
     if not shots:
@@ -320,16 +337,35 @@ def fields_figure(run):
     meshes = [read_vtu(path) for _, path in shots]
     limit = max(float(np.max(np.abs(v[:, 1]))) for _, _, v in meshes) or 1.0
     fig, axes = plt.subplots(1, len(shots), squeeze=False, figsize=(2.6 * len(shots) + 1.2, 5))
-    for ax, (t, _), (xy, cells, v) in zip(axes[0], shots, meshes):
-        image = ax.tripcolor(xy[:, 0] * 1e3, xy[:, 1] * 1e3, cells, v[:, 1], shading="gouraud",
-                             cmap="RdBu_r", vmin=-limit, vmax=limit)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x [mm]")
-        ax.set_title(f"t = {t * 1e3:.4g} ms" if t is not None else "", fontsize=9)
-    axes[0, 0].set_ylabel("y [mm]")
+    image = plot_fields_row(axes[0], shots, meshes, limit)
     fig.colorbar(image, ax=axes[0].tolist(), label="v_y [m/s]")
     fig.suptitle(f"{run.name}: velocity field v_y")
     return run.save(fig, "fields.png")
+
+
+def sweep_fields_figure(folder, runs):
+    """The paper's Fig. 5: one row of snapshots per point that has them, on
+    one colour scale, so the intact plate and the cracked one compare."""
+    rows = [(label, snapshots(run)) for label, run in runs]
+    rows = [(label, shots) for label, shots in rows if shots]
+    if len(rows) < 2:
+        return ""
+    meshes = [[read_vtu(path) for _, path in shots] for _, shots in rows]
+    limit = max(float(np.max(np.abs(v[:, 1]))) for row in meshes for _, _, v in row) or 1.0
+    columns = max(len(shots) for _, shots in rows)
+    fig, axes = plt.subplots(len(rows), columns, squeeze=False,
+                             figsize=(2.6 * columns + 1.2, 4.6 * len(rows)))
+    for r, ((label, shots), row) in enumerate(zip(rows, meshes)):
+        image = plot_fields_row(axes[r], shots, row, limit)
+        axes[r, 0].set_ylabel(f"{label}\ny [mm]", fontsize=8)
+        for ax in axes[r, len(shots):]:
+            ax.axis("off")
+    fig.colorbar(image, ax=axes.ravel().tolist(), label="v_y [m/s]")
+    fig.suptitle("velocity field v_y over the last cycle")
+    os.makedirs(os.path.join(folder, "figures"), exist_ok=True)
+    fig.savefig(os.path.join(folder, "figures", "fields.png"), dpi=DPI)
+    plt.close(fig)
+    return "<img src='figures/fields.png' alt='velocity snapshots'>\n"
 
 
 def flatten(value, prefix=""):
@@ -347,6 +383,14 @@ def show(value):
     if isinstance(value, list):
         return ", ".join(show(v) for v in value)
     return str(value)
+
+
+def show_cell(text):
+    """A sweep.csv cell: numbers to 6 digits, words (the contact class) as they are."""
+    try:
+        return show(float(text))
+    except ValueError:
+        return text
 
 
 def key_numbers(run):
@@ -401,20 +445,22 @@ def sweep_report(folder):
     spectra = {}
     fundamental, count = None, 5
     cells = []
+    runs = []
     for row in rows:
         point = row[0]
         link = html.escape(point)
         if os.path.exists(os.path.join(folder, point, "summary.json")):
             run, run_spectra = run_report(os.path.join(folder, point))
             link = f"<a href='{html.escape(point)}/index.html'>{link}</a>"
+            label = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, row[1:]) if v)
+            runs.append((label or point, run))
             if run.sensor_names and run.sensor_names[0] in run_spectra:
-                label = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, row[1:]) if v)
                 spectra[label or point] = run_spectra[run.sensor_names[0]]
                 fundamental = fundamental or run.fundamental
                 count = run.harmonics
         measured = header.index("exit") + 1
         cells.append([link] + [html.escape(c) for c in row[1:measured]] +
-                     [html.escape(show(float(c)) if c else c) for c in row[measured:]])
+                     [html.escape(show_cell(c)) for c in row[measured:]])
     body = ""
     if spectra:
         fig, ax = plt.subplots(figsize=(9, 5.5))
@@ -427,20 +473,50 @@ def sweep_report(folder):
         fig.savefig(os.path.join(folder, "figures", "spectra.png"), dpi=DPI)
         plt.close(fig)
         body += "<img src='figures/spectra.png' alt='spectra'>\n"
+    body += sweep_fields_figure(folder, runs)
     body += "<h2>sweep.csv</h2>\n" + table_html(header, cells)
     write_html(folder, f"fdem sweep: {os.path.basename(os.path.abspath(folder))}", body)
+
+
+def kind(folder):
+    if os.path.exists(os.path.join(folder, "sweep.csv")):
+        return "sweep"
+    if os.path.exists(os.path.join(folder, "summary.json")):
+        return "run"
+    return None
+
+
+def collection_report(folder, parts):
+    body = ""
+    for name in parts:
+        path = os.path.join(folder, name)
+        if kind(path) == "sweep":
+            sweep_report(path)
+            image = "figures/spectra.png"
+        else:
+            run_report(path)
+            image = "figures/spectrum.png"
+        body += f"<h2><a href='{html.escape(name)}/index.html'>{html.escape(name)}</a></h2>\n"
+        if os.path.exists(os.path.join(path, image)):
+            body += f"<a href='{html.escape(name)}/index.html'><img src='{html.escape(name)}/{image}' alt='{html.escape(name)}'></a>\n"
+    write_html(folder, f"fdem: {os.path.basename(os.path.abspath(folder))}", body)
 
 
 def main(argv):
     if len(argv) != 2:
         fail("usage: fdem_report.py OUTDIR")
     folder = argv[1]
-    if os.path.exists(os.path.join(folder, "sweep.csv")):
+    parts = sorted(d for d in os.listdir(folder) if kind(os.path.join(folder, d))) \
+        if os.path.isdir(folder) else []
+    if kind(folder) == "sweep":
         sweep_report(folder)
-    elif os.path.exists(os.path.join(folder, "summary.json")):
+    elif kind(folder) == "run":
         run_report(folder)
+    elif parts:
+        collection_report(folder, parts)
     else:
-        fail(f"'{folder}' holds neither summary.json (a run) nor sweep.csv (a sweep)")
+        fail(f"'{folder}' holds neither summary.json (a run), sweep.csv (a sweep) "
+             "nor folders of either")
     print(f"fdem report: wrote {os.path.join(folder, 'index.html')}")
 
 

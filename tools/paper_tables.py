@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""The measured side of docs/validation.md, from the folders `make run` writes.
+
+usage: tools/paper_tables.py [OUT]     (OUT defaults to out/paper)
+
+Reads OUT/fig04_matrix, OUT/fig10_12_horizontal and OUT/fig11_13_inclined
+(sweep.csv and each point's summary.json and crack_crack.csv) and prints
+Markdown tables:
+  - Fig. 4: A2/A1 and the contact class in every cell of the matrix;
+  - amplitudes: the intact plate's sensor/drive ratio, cracked/intact ratios;
+  - Figs. 10 and 11: contact class, F_N max, F_T max / F_N max, the largest
+    F_T / F_N of any sample, A2/A1;
+  - Fig. 13: the harmonic content (A2 + A3 + ...) of aperture and slip on the
+    left and right halves of the inclined crack (pairs ordered along the
+    crack's tangent, from its left tip).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+
+def points(sweep):
+    with open(os.path.join(sweep, "sweep.csv"), newline="") as f:
+        return [row for row in csv.DictReader(f)]
+
+
+def summary(sweep, point):
+    with open(os.path.join(sweep, point, "summary.json")) as f:
+        return json.load(f)
+
+
+def harmonics(s):
+    return s["sensors"]["sensor"]["vy"]["harmonics"]
+
+
+def drive(s, point_row):
+    """A_v = 2 pi f A_d [m/s] (paper eq. 8)."""
+    return 2 * math.pi * 1e5 * float(point_row["excitation.0.displacement_amplitude"])
+
+
+def worst_sample_ratio(sweep, point):
+    """The largest F_T / F_N over the rows of crack_crack.csv with F_N > 0."""
+    worst = 0.0
+    with open(os.path.join(sweep, point, "crack_crack.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            fn, ft = float(row["FN"]), float(row["FT"])
+            if fn > 0:
+                worst = max(worst, ft / fn)
+    return worst
+
+
+def fmt(x):
+    return f"{x:.3g}"
+
+
+def fig04(out):
+    sweep = os.path.join(out, "fig04_matrix")
+    cells, intact = {}, {}
+    for row in points(sweep):
+        s = summary(sweep, row["point"])
+        h = harmonics(s)
+        ad = row["excitation.0.displacement_amplitude"]
+        crack = s.get("cracks", {}).get("crack")
+        label = "intact" if crack is None else f"a = {float(row['geometry.cracks.0.aperture']) * 1e3:g} mm"
+        cells[(label, ad)] = (h[1] / h[0], crack["contact"] if crack else "-", h[0], drive(s, row))
+        if crack is None:
+            intact[ad] = h[0]
+    drives = sorted({ad for _, ad in cells}, key=float)
+    labels = ["intact"] + sorted({l for l, _ in cells if l != "intact"},
+                                 key=lambda l: float(l.split()[2]))
+    print("Fig. 4 matrix: sensor A2/A1 (contact class over the window)\n")
+    print("| | " + " | ".join(f"A_d = {float(ad) * 1e3:g} mm" for ad in drives) + " |")
+    print("|---|" + "---|" * len(drives))
+    for label in labels:
+        print(f"| {label} | " + " | ".join(
+            f"{fmt(cells[(label, ad)][0])} ({cells[(label, ad)][1]})" for ad in drives) + " |")
+    print("\nAmplitudes: sensor A1 / drive A_v, and cracked / intact A1\n")
+    print("| | " + " | ".join(f"A_d = {float(ad) * 1e3:g} mm" for ad in drives) + " |")
+    print("|---|" + "---|" * len(drives))
+    print("| intact A1 / A_v | " + " | ".join(fmt(cells[("intact", ad)][2] / cells[("intact", ad)][3])
+                                         for ad in drives) + " |")
+    for label in labels[1:]:
+        print(f"| {label}: A1 / intact A1 | " + " | ".join(
+            fmt(cells[(label, ad)][2] / intact[ad]) for ad in drives) + " |")
+    print()
+
+
+def fig10_11(out, folder, title):
+    sweep = os.path.join(out, folder)
+    print(f"{title}\n")
+    print("| A_d [mm] | contact | F_N max [N/m] | F_T max / F_N max | max F_T/F_N of a sample | A2/A1 |")
+    print("|---|---|---|---|---|---|")
+    rows = points(sweep)
+    for row in rows:
+        s = summary(sweep, row["point"])
+        c = s["cracks"]["crack"]
+        h = harmonics(s)
+        ratio = c["FT_max"] / c["FN_max"] if c["FN_max"] > 0 else 0.0
+        print(f"| {float(row['excitation.0.displacement_amplitude']) * 1e3:g} | {c['contact']} | "
+              f"{fmt(c['FN_max'])} | {fmt(ratio)} | {fmt(worst_sample_ratio(sweep, row['point']))} | "
+              f"{fmt(h[1] / h[0])} |")
+    print()
+    return sweep, rows
+
+
+def halves(per_pair):
+    """Sum over k >= 2 of the harmonic amplitudes, left half vs right half."""
+    content = [sum(a[1:]) for a in per_pair]
+    n = len(content)
+    return sum(content[: n // 2]), sum(content[(n + 1) // 2:])
+
+
+def fig13(sweep, rows):
+    row = max(rows, key=lambda r: float(r["excitation.0.displacement_amplitude"]))
+    c = summary(sweep, row["point"])["cracks"]["crack"]
+    print(f"Fig. 13 (inclined, A_d = {float(row['excitation.0.displacement_amplitude']) * 1e3:g} mm): "
+          "harmonic content A2 + A3 + ... of the monitor signals [m]\n")
+    print("| signal | left half | right half | left / right |")
+    print("|---|---|---|---|")
+    for name in ("aperture", "slip"):
+        left, right = halves(c[f"{name}_harmonics"])
+        print(f"| {name} | {fmt(left)} | {fmt(right)} | {fmt(left / right)} |")
+    print()
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "out/paper"
+    fig04(out)
+    fig10_11(out, "fig10_12_horizontal", "Fig. 10: horizontal crack, a = 5e-5 mm")
+    sweep, rows = fig10_11(out, "fig11_13_inclined", "Fig. 11: 30-degree crack, a = 5e-5 mm")
+    fig13(sweep, rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
