@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The measured side of docs/validation.md, from the folders `make run` writes.
 
-usage: tools/paper_tables.py [OUT]     (OUT defaults to out/paper)
+usage: tools/paper_tables.py [OUT] [REFERENCE]    (OUT defaults to out/paper)
 
 Reads OUT/fig04_matrix, OUT/fig10_12_horizontal and OUT/fig11_13_inclined
 (sweep.csv and each point's summary.json and crack_crack.csv) and prints
@@ -12,7 +12,10 @@ Markdown tables:
     F_T / F_N of any sample, A2/A1;
   - Fig. 13: the harmonic content (A2 + A3 + ...) of aperture and slip on the
     left and right halves of the inclined crack (pairs ordered along the
-    crack's tangent, from its left tip).
+    crack's tangent, from its left tip);
+  - with REFERENCE, a folder of the same sweeps run at another time step
+    (`--set time.dt=4e-9`): the relative change of A1..A3 of every Fig. 4
+    and Fig. 10 point, reference minus OUT, over OUT.
 """
 import csv
 import json
@@ -125,12 +128,36 @@ def fig13(sweep, rows):
     print()
 
 
+def dt_table(out, reference):
+    print(f"A1..A3 at {reference} against {out}: (reference - out) / out\n")
+    print("| point | dt out [s] | dt reference [s] | A1 | A2 | A3 |")
+    print("|---|---|---|---|---|---|")
+    worst = 0.0
+    for folder in ("fig04_matrix", "fig10_12_horizontal"):
+        for row in points(os.path.join(out, folder)):
+            mine = summary(os.path.join(out, folder), row["point"])
+            ref_dir = os.path.join(reference, folder)
+            if not os.path.exists(os.path.join(ref_dir, row["point"], "summary.json")):
+                continue
+            ref = summary(ref_dir, row["point"])
+            changes = [(r - m) / m for m, r in zip(harmonics(mine)[:3], harmonics(ref)[:3])]
+            noise = harmonics(mine)[1] / harmonics(mine)[0] < 1e-3
+            cells = [f"{100 * c:+.2f}%" for c in changes[:1]] + \
+                [("(noise) " if noise else "") + f"{100 * c:+.2f}%" for c in changes[1:]]
+            worst = max([worst, abs(changes[0])] + ([] if noise else [abs(c) for c in changes[1:]]))
+            print(f"| {folder}/{row['point']} | {mine['time']['dt']:.3g} | {ref['time']['dt']:.3g} | "
+                  + " | ".join(cells) + " |")
+    print(f"\nlargest change above the noise (A2/A1 >= 1e-3): {100 * worst:.2f}%\n")
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/paper"
     fig04(out)
     fig10_11(out, "fig10_12_horizontal", "Fig. 10: horizontal crack, a = 5e-5 mm")
     sweep, rows = fig10_11(out, "fig11_13_inclined", "Fig. 11: 30-degree crack, a = 5e-5 mm")
     fig13(sweep, rows)
+    if len(sys.argv) > 2:
+        dt_table(out, sys.argv[2])
     return 0
 
 
