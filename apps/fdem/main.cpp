@@ -3,6 +3,7 @@
 // Sample runs:
 //   fdem run cases/examples/intact_plate.toml
 //   fdem run cases/examples/intact_plate.toml -o out/x --set time.duration=1e-5 --threads 2
+//   fdem run --resume out/x
 //   fdem mesh cases/examples/intact_plate.toml -o plate.vtu
 //   fdem sweep cases/examples/sweep_small.toml -o out/sweep_small
 //   fdem report out/sweep_small
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/interrupt.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/io/vtu_writer.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
@@ -59,15 +61,22 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdem ") + FDEM_VERSION);
   app.require_subcommand(1);
 
-  std::string case_path, sweep_path, report_dir, output;
+  std::string case_path, sweep_path, report_dir, output, resume_dir;
   std::vector<std::string> overrides;
   int threads = 0;
   bool quiet = false;
 
   CLI::App* run = app.add_subcommand("run", "run a case and write its output folder");
-  run->add_option("case", case_path, "case file (TOML)")->required();
-  run->add_option("-o,--output", output, "output folder (default: out/<case name>)");
-  run->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
+  CLI::Option* run_case_option = run->add_option("case", case_path, "case file (TOML)");
+  CLI::Option* run_output = run->add_option("-o,--output", output,
+                                            "output folder (default: out/<case name>)");
+  CLI::Option* run_set =
+      run->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
+  run->add_option("--resume", resume_dir,
+                  "continue the interrupted run in this output folder from its checkpoint")
+      ->excludes(run_case_option)
+      ->excludes(run_output)
+      ->excludes(run_set);
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "no progress line");
@@ -91,16 +100,25 @@ int main(int argc, char** argv) {
     return code == 0 ? fdem::exit_ok : fdem::exit_bad_input;
   }
 
+  if (*run && case_path.empty() && resume_dir.empty()) {
+    std::fprintf(stderr, "fdem run: give a case file, or --resume OUTDIR\n");
+    return fdem::exit_bad_input;
+  }
+
   try {
     if (*mesh) return mesh_command(case_path, overrides, output);
     if (*report) return fdem::write_report(report_dir);
+    fdem::install_interrupt_handlers();
     if (*sweep) {
       const fdem::Sweep s = fdem::read_sweep(sweep_path);
       return fdem::run_sweep(s, output.empty() ? "out/" + s.name : output);
     }
     fdem::RunOptions options;
-    const fdem::Case c = fdem::read_case(case_path, overrides, &options.resolved_toml);
-    options.output_dir = output.empty() ? "out/" + c.name : output;
+    options.resume = !resume_dir.empty();
+    const fdem::Case c = options.resume
+                             ? fdem::read_resume_case(resume_dir, &options.resolved_toml)
+                             : fdem::read_case(case_path, overrides, &options.resolved_toml);
+    options.output_dir = options.resume ? resume_dir : output.empty() ? "out/" + c.name : output;
     options.threads = threads;
     options.quiet = quiet;
     return fdem::run_case(c, options);

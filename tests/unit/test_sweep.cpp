@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <csignal>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +17,7 @@
 #include "fdem/sweep/sweep_table.hpp"
 
 #include "support/run_fdem.hpp"
+#include "support/spawn_fdem.hpp"
 
 namespace {
 
@@ -270,6 +273,65 @@ TEST(Sweep, BadKeysExitTwoNamingThem) {
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));
 
   EXPECT_EQ(fdem("sweep /nonexistent/sweep.toml").status, 2);
+}
+
+// A sweep stopped by SIGTERM exits 130 with its point pending; one killed
+// by SIGKILL leaves its point's checkpoint; run again, the sweep skips the
+// finished points, resumes the checkpointed one and runs the rest: every
+// point once in sweep.csv, and every row of every point's CSV once.
+TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
+  const fs::path dir = scratch("killed");
+  const fs::path out = dir / "out";
+  const fs::path file = dir / "sweep.toml";
+  const fs::path cracked = fs::path(FDEM_TEST_DATA) / "small_cracked.toml";
+  write(file, "base = \"" + cracked.string() +
+                  "\"\nset = [\"time.duration=1e-4\", \"output.fields_every=0\", "
+                  "\"output.checkpoint_every=0.1\"]\n"
+                  "[grid]\n\"excitation.0.strain\" = [1e-5, 2e-5, 3e-5]\n");
+  const std::string args = "sweep " + file.string() + " -o " + out.string();
+  const std::string p0 = "p000_strain=1e-05", p1 = "p001_strain=2e-05";
+  {
+    fdem::test::Spawned sweep(args);
+    ASSERT_TRUE(sweep.wait_for_file(out / p0 / "checkpoint.bin"));
+    sweep.signal(SIGTERM);
+    EXPECT_EQ(sweep.wait(), 130);
+    const auto rows = read_table(out / "sweep.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    for (const auto& row : rows) EXPECT_EQ(row.at("status"), "pending");
+  }
+  {
+    fdem::test::Spawned sweep(args);
+    ASSERT_TRUE(sweep.wait_for_file(out / p1 / "checkpoint.bin"));
+    sweep.signal(SIGKILL);
+    EXPECT_EQ(sweep.wait(), 128 + SIGKILL);
+  }
+  const Result r = fdem(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(p0 + ": complete, skipped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(p1 + ": resuming from its checkpoint"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("p002_strain=3e-05: running"), std::string::npos) << r.err;
+  const auto rows = read_table(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  std::set<std::string> points;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "complete") << row.at("point");
+    points.insert(row.at("point"));
+    // sensors.csv: a row every 10 steps, times strictly increasing.
+    const auto s = nlohmann::json::parse(read(out / row.at("point") / "summary.json"));
+    std::istringstream lines(read(out / row.at("point") / "sensors.csv"));
+    std::string line;
+    std::getline(lines, line);
+    std::size_t count = 0;
+    double last = -1;
+    while (std::getline(lines, line)) {
+      const double t = std::stod(line.substr(0, line.find(',')));
+      ASSERT_GT(t, last) << row.at("point") << ": " << line;
+      last = t;
+      ++count;
+    }
+    EXPECT_EQ(count, (s["time"]["steps"].get<std::size_t>() + 9) / 10) << row.at("point");
+  }
+  EXPECT_EQ(points.size(), 3u);
 }
 
 TEST(Sweep, ExampleRuns) {

@@ -210,6 +210,23 @@ void BroadPhase::rebuild(const double* u) {
   ++rebuilds_;
 }
 
+void BroadPhase::save(BinaryWriter& out) const {
+  out.put(built_);
+  out.put(uint64_t(rebuilds_));
+  out.put(u_rebuild_);
+  out.put(boxes_);
+  out.put(couples_);
+}
+
+void BroadPhase::load(BinaryReader& in) {
+  built_ = in.get<bool>();
+  rebuilds_ = std::size_t(in.get<uint64_t>());
+  in.get(u_rebuild_, u_rebuild_.size(), "contact surface displacements");
+  in.get(boxes_);
+  if (built_ && boxes_.size() != d_.size()) in.fail("its contact boxes do not fit this mesh");
+  in.get(couples_);
+}
+
 bool BroadPhase::update(const double* u) {
   if (!needs_rebuild(u)) return false;
   rebuild(u);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fdem/contact/discrete_elements.hpp"
+#include "fdem/io/binary_stream.hpp"
 
 namespace fdem {
 
@@ -127,6 +128,12 @@ class BroadPhase {
   std::size_t rebuild_count() const { return rebuilds_; }
   /// The cell search (its cell size and count after the last rebuild).
   const CellSearch& search() const { return search_; }
+
+  /// Writes the candidate list and the displacements it was built at
+  /// (checkpoints): a loaded object rebuilds exactly when this one would.
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote; throws InputError when it does not fit.
+  void load(BinaryReader& in);
 
  private:
   const DiscreteElements& d_;

@@ -93,6 +93,18 @@ ContactPass Contact::add_forces(const double* u, const double* v, double dt, dou
   return pass;
 }
 
+void Contact::save(BinaryWriter& out) const {
+  out.put(uint64_t(impl_->discrete.size()));
+  impl_->broad.save(out);
+  impl_->narrow.save(out);
+}
+
+void Contact::load(BinaryReader& in) {
+  in.expect(impl_->discrete.size(), "discrete elements");
+  impl_->broad.load(in);
+  impl_->narrow.load(in, impl_->broad.couples());
+}
+
 std::size_t Contact::element_count() const { return impl_->discrete.size(); }
 std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
 const std::vector<double>& Contact::node_force() const { return impl_->node_force; }

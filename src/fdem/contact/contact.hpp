@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "fdem/io/binary_stream.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/mesh/mesh.hpp"
 
@@ -59,6 +60,14 @@ class Contact {
   /// The Verlet skin in use [m]: spec.skin, or 0.1 of the smallest
   /// reference altitude of a discrete element when spec.skin = 0.
   double skin() const;
+
+  /// Writes the state that later passes depend on: the candidate list, the
+  /// displacements of its last rebuild and the friction history
+  /// (checkpoints). Forces are recomputed every pass and are not saved.
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote; throws InputError when it does not fit this
+  /// mesh.
+  void load(BinaryReader& in);
 
  private:
   struct Impl;  // contact.cpp: discrete elements, broad and narrow phase

@@ -33,6 +33,23 @@ void FrictionHistory::remap(const std::vector<Couple>& couples) {
   std::swap(live_, new_live_);
 }
 
+void FrictionHistory::save(BinaryWriter& out) const {
+  out.put(keys_);
+  out.put(d_);
+  out.put(live_);
+}
+
+void FrictionHistory::load(BinaryReader& in) {
+  std::vector<Couple> keys;
+  in.get(keys);
+  for (const Couple& k : keys)
+    if (k.first < 0 || k.second <= k.first || std::size_t(k.second) >= points_.size())
+      in.fail("a friction-history couple names no discrete element of this mesh");
+  remap(keys);
+  in.get(d_, d_.size(), "friction-history entries");
+  in.get(live_, live_.size(), "friction-history couple flags");
+}
+
 std::size_t FrictionHistory::nonzero_count() const {
   return std::size_t(std::count_if(d_.begin(), d_.end(), [](double d) { return d != 0.0; }));
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fdem/contact/broad_phase.hpp"
+#include "fdem/io/binary_stream.hpp"
 
 namespace fdem {
 
@@ -43,6 +44,12 @@ class FrictionHistory {
   std::size_t couple_count() const { return keys_.size(); }
   /// Number of non-zero entries: points that carry a tangential history.
   std::size_t nonzero_count() const;
+
+  /// Writes the layout and every entry (checkpoints).
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote; throws InputError when it does not fit the
+  /// point counts of this mesh.
+  void load(BinaryReader& in);
 
  private:
   std::vector<int32_t> points_;

@@ -41,6 +41,13 @@ void NarrowPhase::remap(const std::vector<Couple>& couples) {
   results_.resize(couples.size());
 }
 
+void NarrowPhase::load(BinaryReader& in, const std::vector<Couple>& couples) {
+  history_.load(in);
+  if (history_.couple_count() != couples.size())
+    in.fail("its friction history does not fit its candidate list");
+  results_.resize(couples.size());
+}
+
 // Triangle-to-point contact of the points of target t against contactor k
 // (SPEC 1.5; paper eqs. 2-4), all in the current configuration.
 //

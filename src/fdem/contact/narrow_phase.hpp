@@ -46,6 +46,11 @@ class NarrowPhase {
 
   /// The friction history, laid out for the last remap().
   const FrictionHistory& history() const { return history_; }
+  /// Writes the friction history (checkpoints).
+  void save(BinaryWriter& out) const { history_.save(out); }
+  /// Reads what save() wrote, laid out for `couples` (the loaded broad
+  /// phase's list); throws InputError when it does not fit.
+  void load(BinaryReader& in, const std::vector<Couple>& couples);
 
   /// What one couple contributed in the last pass.
   struct CoupleForces {

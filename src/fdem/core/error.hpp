@@ -12,6 +12,7 @@ enum ExitStatus : int {
   exit_bad_input = 2,  ///< bad case file, mesh file or argument
   exit_unstable = 3,   ///< NaN, inverted element or runaway energy
   exit_io = 4,         ///< an output file could not be written
+  exit_interrupted = 130,  ///< stopped by SIGINT or SIGTERM (128 + SIGINT, the shell's convention)
 };
 
 /// Bad input: a case-file key, a mesh file or a command-line argument.

@@ -15,7 +15,9 @@ namespace fdem {
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw OutputError("cannot create '" + tmp + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw OutputError("cannot write '" + path + "': " + std::strerror(errno) + " (creating '" +
+                      tmp + "')");
   const std::string failure = write_all(fd, content);
   if (!failure.empty()) {
     ::close(fd);

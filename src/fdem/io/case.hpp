@@ -118,6 +118,13 @@ struct AnalysisSpec {
 struct OutputSpec {
   int fields_every = 0;   ///< steps between VTU snapshots, 0 = none
   int energy_every = 50;  ///< steps between energy.csv rows
+  double checkpoint_every = 300.0;  ///< wall time between checkpoints [s], 0 = only at the end
+};
+
+/// `[limits]`: resource guards, checked before the run starts.
+struct LimitsSpec {
+  int max_elements = 5'000'000;       ///< largest mesh, in triangles
+  double max_output_bytes = 20e9;     ///< largest estimated output (VTU + CSV) [bytes]
 };
 
 /// `[body_force]`.
@@ -142,6 +149,7 @@ struct Case {
   ContactSpec contact;
   MonitorSpec monitors;
   AnalysisSpec analysis;
+  LimitsSpec limits;
 };
 
 /// Reads a case file, applies `--set key.path=value` overrides in order, and

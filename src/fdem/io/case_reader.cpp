@@ -123,7 +123,15 @@ OutputSpec read_output(TomlReader r) {
   OutputSpec o;
   o.fields_every = r.integer("fields_every", o.fields_every);
   o.energy_every = r.integer("energy_every", o.energy_every);
+  o.checkpoint_every = r.number("checkpoint_every", o.checkpoint_every);
   return o;
+}
+
+LimitsSpec read_limits(TomlReader r) {
+  LimitsSpec l;
+  l.max_elements = r.integer("max_elements", l.max_elements);
+  l.max_output_bytes = r.number("max_output_bytes", l.max_output_bytes);
+  return l;
 }
 
 BodyForceSpec read_body_force(TomlReader r) {
@@ -166,6 +174,7 @@ Case read_tables(TomlReader& r, const std::string& default_name) {
   c.monitors = read_monitors(r.table("monitors"));
   c.output = read_output(r.table("output"));
   c.analysis = read_analysis(r.table("analysis"), c);
+  c.limits = read_limits(r.table("limits"));
   return c;
 }
 
@@ -333,6 +342,9 @@ void check(const Case& c, const Checker& k) {
 
   k.at_least("output.fields_every", c.output.fields_every, 0);
   k.at_least("output.energy_every", c.output.energy_every, 1);
+  k.non_negative("output.checkpoint_every", c.output.checkpoint_every);
+  k.at_least("limits.max_elements", c.limits.max_elements, 1);
+  k.positive("limits.max_output_bytes", c.limits.max_output_bytes);
 
   // The harmonics' bound by the Nyquist frequency needs the time step, so
   // it is checked when the run is set up (check_analysis, run_analysis.hpp).

@@ -1,9 +1,18 @@
 #pragma once
 /// \file A CSV file that only ever holds whole rows.
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "fdem/io/binary_stream.hpp"
+
 namespace fdem {
+
+/// How a CsvWriter opens its file.
+enum class CsvOpen {
+  create,  ///< create or truncate the file and write the header row
+  resume,  ///< keep the file: load() then cuts it back to a checkpoint's rows
+};
 
 /// Rows are formatted into a private buffer and handed to the kernel with
 /// write(2) only as whole rows, so a crash or an error leaves a file that
@@ -11,9 +20,11 @@ namespace fdem {
 /// (they read back to the same double).
 class CsvWriter {
  public:
-  /// Creates (truncates) `path` and writes the header row. Throws
-  /// OutputError naming the file.
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  /// Opens `path` (CsvOpen::create: creates or truncates it and writes the
+  /// header row; CsvOpen::resume: opens the existing file, unchanged until
+  /// load()). Throws OutputError naming the file.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns,
+            CsvOpen open = CsvOpen::create);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -24,11 +35,21 @@ class CsvWriter {
   void flush();
   const std::string& path() const { return path_; }
 
+  /// Flushes, fsyncs and writes the file's length in bytes (checkpoints):
+  /// the rows up to there are on disk.
+  void save(BinaryWriter& out);
+  /// Reads the length save() wrote and cuts the file back to it, so that
+  /// the rows after it are written again, once. Throws InputError naming
+  /// the file when it is shorter than that (it is not the file the
+  /// checkpoint was written with).
+  void load(BinaryReader& in);
+
  private:
   std::string path_;
   int fd_ = -1;
   std::size_t columns_ = 0;
   std::string buffer_;
+  uint64_t bytes_ = 0;  ///< bytes in the file, buffer excluded
 };
 
 }  // namespace fdem

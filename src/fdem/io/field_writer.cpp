@@ -32,4 +32,14 @@ void FieldWriter::observe(const Simulation& sim) {
   ++count_;
 }
 
+void FieldWriter::save(BinaryWriter& out) const {
+  out.put(uint64_t(count_));
+  series_.save(out);
+}
+
+void FieldWriter::load(BinaryReader& in) {
+  count_ = std::size_t(in.get<uint64_t>());
+  series_.load(in);
+}
+
 }  // namespace fdem

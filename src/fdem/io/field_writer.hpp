@@ -19,6 +19,10 @@ class FieldWriter : public StepObserver {
   void observe(const Simulation& sim) override;
   /// Number of snapshots written.
   std::size_t count() const { return count_; }
+  /// Writes the snapshot count and the series (checkpoints).
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote; the snapshots after it are written again.
+  void load(BinaryReader& in);
 
  private:
   std::string dir_;

@@ -69,6 +69,27 @@ PvdSeries::PvdSeries(std::string path) : path_(std::move(path)) {}
 
 void PvdSeries::add(double t, const std::string& vtu_file) {
   entries_.emplace_back(t, vtu_file);
+  write();
+}
+
+void PvdSeries::save(BinaryWriter& out) const {
+  out.put(uint64_t(entries_.size()));
+  for (const auto& [time, file] : entries_) {
+    out.put(time);
+    out.put(file);
+  }
+}
+
+void PvdSeries::load(BinaryReader& in) {
+  entries_.resize(std::size_t(in.get<uint64_t>()));
+  for (auto& [time, file] : entries_) {
+    time = in.get<double>();
+    file = in.get_string();
+  }
+  if (!entries_.empty()) write();
+}
+
+void PvdSeries::write() const {
   std::string out =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
   for (const auto& [time, file] : entries_) {

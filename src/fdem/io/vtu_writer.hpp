@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fdem/io/binary_stream.hpp"
 #include "fdem/mesh/mesh.hpp"
 
 namespace fdem {
@@ -31,8 +32,15 @@ class PvdSeries {
   explicit PvdSeries(std::string path);
   /// Records `vtu_file` (relative to the .pvd's folder) at time `t` [s].
   void add(double t, const std::string& vtu_file);
+  /// Writes the entries so far (checkpoints).
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote and rewrites the .pvd file with those entries
+  /// (when there are any).
+  void load(BinaryReader& in);
 
  private:
+  void write() const;
+
   std::string path_;
   std::vector<std::pair<double, std::string>> entries_;
 };

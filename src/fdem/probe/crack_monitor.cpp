@@ -51,12 +51,12 @@ double difference(const FacePoint& up, const FacePoint& low, const double* w,
 }  // namespace
 
 CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
-                           const std::string& path)
+                           const std::string& path, CsvOpen open)
     : name_(crack.name),
       normal_(crack.normal),
       tangent_(crack.tangent),
       every_(every),
-      csv_(path, columns(pairs)),
+      csv_(path, columns(pairs), open),
       window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)) {
   if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
     throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
@@ -118,6 +118,22 @@ std::vector<double> CrackMonitor::contact_fraction() const {
     f.push_back(samples ? double(touching) / double(samples) : 0.0);
   }
   return f;
+}
+
+void CrackMonitor::save(BinaryWriter& out) {
+  out.put(fn_max_);
+  out.put(ft_max_);
+  out.put(ratio_max_);
+  window_.save(out);
+  csv_.save(out);
+}
+
+void CrackMonitor::load(BinaryReader& in) {
+  fn_max_ = in.get<double>();
+  ft_max_ = in.get<double>();
+  ratio_max_ = in.get<double>();
+  window_.load(in);
+  csv_.load(in);
 }
 
 }  // namespace fdem

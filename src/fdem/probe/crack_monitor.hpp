@@ -28,8 +28,9 @@ struct FacePoint {
 /// for the spectra.
 class CrackMonitor : public StepObserver {
  public:
+  /// `open` = CsvOpen::resume keeps the CSV file for load().
   CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
-               const std::string& path);
+               const std::string& path, CsvOpen open = CsvOpen::create);
   void observe(const Simulation& sim) override;
   void flush() { csv_.flush(); }
 
@@ -46,6 +47,11 @@ class CrackMonitor : public StepObserver {
   /// The samples inside the window: channels 0..N-1 are a_1..a_N, channels
   /// N..2N-1 are s_1..s_N [m].
   const WindowRecord& window() const { return window_; }
+  /// Writes the maxima, the window samples and the length of the CSV file
+  /// (checkpoints).
+  void save(BinaryWriter& out);
+  /// Reads what save() wrote and cuts the CSV file back to its length.
+  void load(BinaryReader& in);
 
  private:
   std::string name_;

@@ -13,13 +13,19 @@ namespace fdem {
 /// without contact surfaces.
 class EnergyRecorder : public StepObserver {
  public:
-  explicit EnergyRecorder(const std::string& path);
+  /// `open` = CsvOpen::resume keeps energy.csv for load().
+  explicit EnergyRecorder(const std::string& path, CsvOpen open = CsvOpen::create);
   void observe(const Simulation& sim) override;
   void flush() { csv_.flush(); }
   /// The last row's balance.
   const EnergyBalance& last() const { return last_; }
   /// Largest balance error over the rows so far.
   double max_balance_error() const { return max_error_; }
+  /// Writes the last row, the largest error and the length of energy.csv
+  /// (checkpoints).
+  void save(BinaryWriter& out);
+  /// Reads what save() wrote and cuts energy.csv back to its length.
+  void load(BinaryReader& in);
 
  private:
   CsvWriter csv_;

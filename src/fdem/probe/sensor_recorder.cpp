@@ -24,8 +24,10 @@ std::vector<std::string> columns(const std::vector<SensorPoint>& sensors) {
 
 }  // namespace
 
-SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path)
-    : sensors_(locate_all(sim)), peak_vy_(sensors_.size(), 0.0), csv_(path, columns(sensors_)) {
+SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path, CsvOpen open)
+    : sensors_(locate_all(sim)),
+      peak_vy_(sensors_.size(), 0.0),
+      csv_(path, columns(sensors_), open) {
   for (const auto& s : sensors_)
     windows_.emplace_back(sim.config().analysis.window, s.every * sim.dt(), 2);
   row_.reserve(1 + 4 * sensors_.size());
@@ -49,6 +51,18 @@ void SensorRecorder::observe(const Simulation& sim) {
     if (n % std::size_t(sensors_[i].every) == 0) windows_[i].add(row_[0], std::array{vx, vy});
   }
   csv_.row(row_);
+}
+
+void SensorRecorder::save(BinaryWriter& out) {
+  out.put(peak_vy_);
+  for (const auto& w : windows_) w.save(out);
+  csv_.save(out);
+}
+
+void SensorRecorder::load(BinaryReader& in) {
+  in.get(peak_vy_, sensors_.size(), "sensor peaks");
+  for (auto& w : windows_) w.load(in);
+  csv_.load(in);
 }
 
 }  // namespace fdem

@@ -17,7 +17,8 @@ namespace fdem {
 /// are also kept in memory for the spectra.
 class SensorRecorder : public StepObserver {
  public:
-  SensorRecorder(const Simulation& sim, const std::string& path);
+  /// `open` = CsvOpen::resume keeps sensors.csv for load().
+  SensorRecorder(const Simulation& sim, const std::string& path, CsvOpen open = CsvOpen::create);
   void observe(const Simulation& sim) override;
   void flush() { csv_.flush(); }
   /// Largest |v_y| seen so far at sensor i [m/s].
@@ -25,6 +26,11 @@ class SensorRecorder : public StepObserver {
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
   /// Sensor i's samples inside the window: channel 0 is v_x, 1 is v_y [m/s].
   const WindowRecord& window(std::size_t i) const { return windows_[i]; }
+  /// Writes the peaks, the window samples and the length of sensors.csv
+  /// (checkpoints).
+  void save(BinaryWriter& out);
+  /// Reads what save() wrote and cuts sensors.csv back to its length.
+  void load(BinaryReader& in);
 
  private:
   std::vector<SensorPoint> sensors_;

@@ -21,4 +21,16 @@ void WindowRecord::add(double t, std::span<const double> values) {
   for (std::size_t c = 0; c < channels_.size(); ++c) channels_[c].push_back(values[c]);
 }
 
+void WindowRecord::save(BinaryWriter& out) const {
+  out.put(uint64_t(channels_.size()));
+  out.put(times_);
+  for (const auto& c : channels_) out.put(c);
+}
+
+void WindowRecord::load(BinaryReader& in) {
+  in.expect(channels_.size(), "window channels");
+  in.get(times_);
+  for (auto& c : channels_) in.get(c, times_.size(), "window samples");
+}
+
 }  // namespace fdem

@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "fdem/io/binary_stream.hpp"
+
 namespace fdem {
 
 /// The times and the values of C signals (channels) at the samples of one
@@ -27,6 +29,11 @@ class WindowRecord {
   const std::vector<double>& times() const { return times_; }
   /// The values of channel c, one per sample time.
   const std::vector<double>& channel(std::size_t c) const { return channels_[c]; }
+
+  /// Writes the samples so far (checkpoints).
+  void save(BinaryWriter& out) const;
+  /// Reads what save() wrote; throws InputError when it does not fit.
+  void load(BinaryReader& in);
 
  private:
   std::array<double, 2> window_;

@@ -1,22 +1,28 @@
 #include "fdem/solver/run_case.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
+#include "fdem/io/checkpoint.hpp"
 #include "fdem/io/field_writer.hpp"
 #include "fdem/io/progress.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 #include "fdem/probe/crack_monitor.hpp"
 #include "fdem/probe/energy_recorder.hpp"
 #include "fdem/probe/sensor_recorder.hpp"
+#include "fdem/solver/resource_limits.hpp"
 #include "fdem/solver/run_analysis.hpp"
 #include "fdem/solver/simulation.hpp"
 
@@ -25,6 +31,26 @@ namespace fdem {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Peak resident set size of the process [MB] (getrusage: KiB on Linux).
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;
+}
+
+/// Checkpoints written by this process for one run.
+struct CheckpointLog {
+  std::size_t writes = 0;
+  std::size_t bytes = 0;       ///< size of the last one
+  double write_s = 0;          ///< time spent writing them [s]
+  std::optional<std::size_t> resumed_at;  ///< step the run resumed from
+};
 
 /// Everything a run has made, for summary.json; members fill in as the
 /// run gets further, so a summary written after an error holds what exists.
@@ -37,7 +63,10 @@ struct RunState {
   std::optional<RunAnalysis> analysis;  ///< complete runs only
   MeshStats mesh;
   bool meshed = false;
-  double wall_s = 0;
+  double wall_s = 0;         ///< this run's wall time, earlier segments of a resumed run included
+  bool outputs_started = false;  ///< summary.json may be written (after a resume: once loaded)
+  bool interrupted = false;
+  CheckpointLog checkpoints;
 };
 
 Json summary(const Case& c, const RunState& r, bool complete, const std::string& error) {
@@ -45,6 +74,7 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
   j["version"] = FDEM_VERSION;
   j["case"] = c.name;
   j["complete"] = complete;
+  if (r.interrupted) j["interrupted"] = true;
   if (!error.empty()) j["error"] = error;
   if (r.meshed) {
     j["mesh"] = {{"nodes", r.mesh.nodes},
@@ -67,6 +97,7 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
       {"wall_s", r.wall_s},
       {"threads", omp_get_max_threads()},
       {"ns_per_element_step", element_steps > 0 ? 1e9 * p.total() / element_steps : 0.0},
+      {"peak_rss_mb", peak_rss_mb()},
       {"phases_s",
        {{"elements", p.elements},
         {"contact_detection", p.contact_detection},
@@ -126,6 +157,12 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
     if (!r.monitors.empty()) j["analysis"]["monitor_samples"] = r.analysis->monitor_samples;
   }
   if (r.fields) j["output"] = {{"fields_written", r.fields->count()}};
+  const CheckpointLog& k = r.checkpoints;
+  j["checkpoint"] = {{"file", "checkpoint.bin"},
+                     {"writes", k.writes},
+                     {"bytes", k.bytes},
+                     {"write_s", k.write_s},
+                     {"resumed_at_step", k.resumed_at ? Json(*k.resumed_at) : Json()}};
   return j;
 }
 
@@ -140,21 +177,72 @@ void write_summary(const std::string& dir, const Case& c, const RunState& r, boo
   write_file_atomic(dir + "/summary.json", summary(c, r, complete, error).dump(2) + "\n");
 }
 
+// The checkpoint's payload, in order: the case file's folder (for
+// read_resume_case), the wall time so far, the mesh sizes, then each part's
+// state as its save() writes it.
+void save_checkpoint(const std::string& dir, const Case& c, RunState& r, uint64_t fingerprint,
+                     double wall_s) {
+  const auto start = Clock::now();
+  BinaryWriter w;
+  w.put(std::filesystem::absolute(c.base_dir).string());
+  w.put(wall_s);
+  w.put(uint64_t(r.sim->mesh().node_count()));
+  w.put(uint64_t(r.sim->mesh().element_count()));
+  r.sim->save_state(w);
+  r.sensors->save(w);
+  r.energy->save(w);
+  w.put(uint64_t(r.monitors.size()));
+  for (auto& m : r.monitors) m->save(w);
+  w.put(r.fields != nullptr);
+  if (r.fields) r.fields->save(w);
+  r.checkpoints.bytes = write_checkpoint(checkpoint_path(dir), fingerprint, w.bytes());
+  r.checkpoints.writes++;
+  r.checkpoints.write_s += seconds_since(start);
+}
+
+/// Reads what save_checkpoint() wrote into a run set up from the same case;
+/// returns the wall time of the earlier segments.
+double load_checkpoint(const std::string& path, const Checkpoint& k, RunState& r) {
+  BinaryReader in(k.payload, path);
+  in.get_string();  // the case file's folder: read_resume_case uses it
+  const double wall_s = in.get<double>();
+  in.expect(r.sim->mesh().node_count(), "mesh nodes");
+  in.expect(r.sim->mesh().element_count(), "mesh elements");
+  r.sim->restore_state(in);
+  r.sensors->load(in);
+  r.energy->load(in);
+  in.expect(r.monitors.size(), "crack monitors");
+  for (auto& m : r.monitors) m->load(in);
+  if (in.get<bool>() != (r.fields != nullptr)) in.fail("its field output does not fit this case");
+  if (r.fields) r.fields->load(in);
+  in.finish();
+  r.checkpoints.resumed_at = r.sim->step_index();
+  return wall_s;
+}
+
 void simulate(const Case& c, const RunOptions& o, RunState& r) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
+  const uint64_t fingerprint = checkpoint_fingerprint(o.resolved_toml);
+  // Read (and verify) the checkpoint before meshing: a refused one costs nothing.
+  std::optional<Checkpoint> resume;
+  if (o.resume) resume = read_checkpoint(checkpoint_path(o.output_dir), fingerprint);
+  check_planned_mesh(c);
   Mesh mesh = build_mesh(c);
+  check_mesh_size(c, mesh);
   r.mesh = mesh_stats(mesh);
   r.meshed = true;
   r.sim = std::make_unique<Simulation>(c, std::move(mesh));
   Simulation& sim = *r.sim;
-  r.sensors = std::make_unique<SensorRecorder>(sim, o.output_dir + "/sensors.csv");
-  r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv");
+  check_output_size(sim);
+  const CsvOpen open = resume ? CsvOpen::resume : CsvOpen::create;
+  r.sensors = std::make_unique<SensorRecorder>(sim, o.output_dir + "/sensors.csv", open);
+  r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv", open);
   sim.add_observer(r.sensors.get());
   sim.add_observer(r.energy.get());
   for (const CrackFaces& crack : sim.mesh().cracks) {
     r.monitors.push_back(std::make_unique<CrackMonitor>(
         sim, crack, c.monitors.crack_pairs, c.monitors.every,
-        o.output_dir + "/crack_" + crack.name + ".csv"));
+        o.output_dir + "/crack_" + crack.name + ".csv", open));
     sim.add_observer(r.monitors.back().get());
   }
   check_analysis(c, sim.dt(), !r.monitors.empty());
@@ -162,38 +250,81 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
     r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output.fields_every);
     sim.add_observer(r.fields.get());
   }
+  const double earlier_s =
+      resume ? load_checkpoint(checkpoint_path(o.output_dir), *resume, r) : 0.0;
+  r.outputs_started = true;
+  const auto wall = [&] { return earlier_s + seconds_since(start); };
   write_summary(o.output_dir, c, r, false, "");
   Progress progress(sim.total_steps(), sim.dt(), !o.quiet);
+  const double every = c.output.checkpoint_every;
+  auto last_checkpoint = Clock::now();
   try {
     while (sim.step_index() < sim.total_steps()) {
       sim.step();
       progress.update(sim.step_index());
+      if (interrupt_signal() != 0) break;
+      if (every > 0 && seconds_since(last_checkpoint) >= every) {
+        save_checkpoint(o.output_dir, c, r, fingerprint, wall());
+        last_checkpoint = Clock::now();
+      }
     }
   } catch (...) {
     progress.finish();
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.wall_s = wall();
     throw;
   }
   progress.finish();
-  flush_all(r);
-  r.analysis = analyse_run(c.analysis, *r.sensors, r.monitors, o.output_dir + "/spectrum.csv");
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  save_checkpoint(o.output_dir, c, r, fingerprint, wall());
+  r.interrupted = sim.step_index() < sim.total_steps();
+  if (!r.interrupted)
+    r.analysis = analyse_run(c.analysis, *r.sensors, r.monitors, o.output_dir + "/spectrum.csv");
+  r.wall_s = wall();
 }
 
 }  // namespace
 
+std::string checkpoint_path(const std::string& output_dir) {
+  return output_dir + "/checkpoint.bin";
+}
+
+Case read_resume_case(const std::string& output_dir, std::string* resolved) {
+  const std::string toml = output_dir + "/case.resolved.toml";
+  std::ifstream file(toml, std::ios::binary);
+  if (!file)
+    throw InputError(toml + ": cannot read it; --resume needs the output folder of a run");
+  std::ostringstream text;
+  text << file.rdbuf();
+  *resolved = text.str();
+  const std::string path = checkpoint_path(output_dir);
+  const Checkpoint k = read_checkpoint(path, checkpoint_fingerprint(*resolved));
+  BinaryReader in(k.payload, path);
+  const std::string base_dir = in.get_string();
+  Case c = parse_case(*resolved, toml, {}, nullptr);
+  c.base_dir = base_dir;
+  return c;
+}
+
 int run_case(const Case& c, const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   RunState r;
+  r.outputs_started = !o.resume;
   try {
     std::error_code ec;
     std::filesystem::create_directories(o.output_dir, ec);
     if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());
-    write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);
-    write_summary(o.output_dir, c, r, false, "");
+    if (!o.resume) {
+      write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);
+      write_summary(o.output_dir, c, r, false, "");
+    }
     simulate(c, o, r);
-    write_summary(o.output_dir, c, r, true, "");
-    return exit_ok;
+    write_summary(o.output_dir, c, r, !r.interrupted, "");
+    if (!r.interrupted) return exit_ok;
+    std::fprintf(stderr,
+                 "fdem: interrupted (signal %d) at step %zu of %zu: state saved in %s; continue "
+                 "with: fdem run --resume %s\n",
+                 interrupt_signal(), r.sim->step_index(), r.sim->total_steps(),
+                 checkpoint_path(o.output_dir).c_str(), o.output_dir.c_str());
+    return exit_interrupted;
   } catch (const std::exception& e) {
     const int status = dynamic_cast<const InputError*>(&e)         ? exit_bad_input
                        : dynamic_cast<const InstabilityError*>(&e) ? exit_unstable
@@ -202,11 +333,12 @@ int run_case(const Case& c, const RunOptions& o) {
     const std::string message = status == exit_bad_input ? with_source(c.source, e.what()) : e.what();
     std::fprintf(stderr, "fdem: %s\n", message.c_str());
     // Flush what was recorded so the files end on whole rows, then mark
-    // the summary incomplete. Writing may itself fail (full disk): the
-    // first error is the one reported.
+    // the summary incomplete (unless a refused checkpoint stopped a resume
+    // before it changed anything). Writing may itself fail (full disk):
+    // the first error is the one reported.
     try {
       flush_all(r);
-      write_summary(o.output_dir, c, r, false, message);
+      if (r.outputs_started) write_summary(o.output_dir, c, r, false, message);
     } catch (const std::exception&) {
     }
     return status;

@@ -13,13 +13,33 @@ struct RunOptions {
   std::string resolved_toml;  ///< the case as resolved, written as case.resolved.toml
   int threads = 0;            ///< OpenMP threads, 0 = OpenMP's default
   bool quiet = false;         ///< no progress line on stderr
+  /// Continue from output_dir's checkpoint, which must have been written
+  /// for `resolved_toml`, instead of starting at step 0.
+  bool resume = false;
 };
+
+/// The checkpoint of an output folder: `output_dir`/checkpoint.bin.
+std::string checkpoint_path(const std::string& output_dir);
+
+/// The case of the run in `output_dir`, for `fdem run --resume`: reads its
+/// case.resolved.toml (its text into `resolved`) and checks its checkpoint
+/// against it. Relative paths in the case (geometry.mesh) resolve against
+/// the original case file's folder, which the checkpoint records. Throws
+/// InputError naming the file that is missing, corrupt or of another case.
+Case read_resume_case(const std::string& output_dir, std::string* resolved);
 
 /// Runs `c` and writes its output folder (SPEC 3.3). summary.json is
 /// written at the start marked "complete": false and rewritten at the end;
-/// on an error it keeps "complete": false and gains "error". Returns the
-/// exit status of SPEC 3.1 (0, 2 bad input, 3 unstable, 4 unwritable
-/// output) after printing the message to stderr.
+/// on an error it keeps "complete": false and gains "error". A checkpoint
+/// of the whole state is written every `output.checkpoint_every` seconds of
+/// wall time and at the end; with `options.resume` the run continues from
+/// it, and its outputs are bit for bit those of a run never interrupted
+/// (timings aside). After SIGINT or SIGTERM (install_interrupt_handlers)
+/// the current step finishes, the checkpoint and every output are written,
+/// and summary.json says "complete": false, "interrupted": true. Returns
+/// the exit status of SPEC 3.1 (0, 2 bad input or a refused checkpoint, 3
+/// unstable, 4 unwritable output, 130 interrupted) after printing the
+/// message to stderr.
 int run_case(const Case& c, const RunOptions& options);
 
 }  // namespace fdem

@@ -7,6 +7,7 @@
 
 #include "fdem/bc/boundary_conditions.hpp"
 #include "fdem/contact/contact.hpp"
+#include "fdem/io/binary_stream.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/material/elastic_constants.hpp"
 #include "fdem/mesh/mesh.hpp"
@@ -111,6 +112,17 @@ class Simulation {
   /// Whether this step evaluates the strain energy.
   bool energy_step() const { return step_ % std::size_t(case_.output.energy_every) == 0; }
   const PhaseTimes& phases() const { return phases_; }
+
+  /// Writes the state between two steps that later steps depend on
+  /// (checkpoints, simulation_state.cpp): the step index, u^n, v^{n-1/2},
+  /// the energy accumulators, the contact state and the phase timings.
+  /// Boundary values need nothing: they are functions of t^n = n dt.
+  void save_state(BinaryWriter& out) const;
+  /// Reads what save_state() wrote, between steps of a simulation built
+  /// from the same case and mesh: the next step() then computes what the
+  /// saved simulation's next step would have, bit for bit. Throws
+  /// InputError when the state does not fit this mesh.
+  void restore_state(BinaryReader& in);
 
  private:
   void initial_velocities();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/solver/run_case.hpp"
@@ -41,6 +42,13 @@ bool finished(const fs::path& dir, const Json& summary, const std::string& resol
          read_text(dir / "case.resolved.toml") == resolved;
 }
 
+/// A point can resume when its folder holds a checkpoint of the same
+/// resolved case (run_case verifies the checkpoint itself).
+bool resumable(const fs::path& dir, const std::string& resolved) {
+  return fs::exists(checkpoint_path(dir.string())) &&
+         read_text(dir / "case.resolved.toml") == resolved;
+}
+
 }  // namespace
 
 int run_sweep(const Sweep& sweep, const std::string& output_dir) {
@@ -66,6 +74,10 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
   std::size_t skipped = 0, failed = 0;
   const std::size_t n = sweep.points.size();
   for (std::size_t i = 0; i < n; ++i) {
+    if (interrupt_signal() != 0) {
+      std::fprintf(stderr, "fdem sweep: interrupted before point %s\n", sweep.points[i].id.c_str());
+      return exit_interrupted;
+    }
     const fs::path dir = fs::path(output_dir) / sweep.points[i].id;
     const std::string tag = "fdem sweep: [" + std::to_string(i + 1) + "/" + std::to_string(n) +
                             "] " + sweep.points[i].id;
@@ -75,12 +87,20 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
       std::fprintf(stderr, "%s: complete, skipped\n", tag.c_str());
       ++skipped;
     } else {
-      std::fprintf(stderr, "%s: running\n", tag.c_str());
-      fs::remove_all(dir, ec);
       RunOptions options;
       options.output_dir = dir.string();
       options.resolved_toml = resolved[i];
+      options.resume = resumable(dir, resolved[i]);
+      std::fprintf(stderr, "%s: %s\n", tag.c_str(),
+                   options.resume ? "resuming from its checkpoint" : "running");
+      if (!options.resume) fs::remove_all(dir, ec);
       status = run_case(cases[i], options);
+      if (status == exit_interrupted) {
+        write_file_atomic(table_path, table.csv());
+        std::fprintf(stderr, "fdem sweep: interrupted at point %s; run the sweep again to resume\n",
+                     sweep.points[i].id.c_str());
+        return status;
+      }
       summary = read_summary(dir);
       if (status != exit_ok) {
         std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);

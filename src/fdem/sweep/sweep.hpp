@@ -15,8 +15,13 @@ namespace fdem {
 ///   `output_dir/<point id>` (SPEC 3.3; its case.resolved.toml holds the
 ///   overrides). A point is skipped, and said to be on stderr, when its
 ///   folder holds a summary.json with "complete": true and a
-///   case.resolved.toml equal to the point's resolved case; any other
-///   point's folder is emptied first, then run.
+///   case.resolved.toml equal to the point's resolved case. A point whose
+///   folder holds a checkpoint of that resolved case resumes from it (a
+///   refused checkpoint fails the point with exit status 2, naming the
+///   file); any other point's folder is emptied first, then run.
+/// - After SIGINT or SIGTERM the running point writes its checkpoint, the
+///   table is written with it pending, and the sweep returns 130; running
+///   the sweep again resumes there.
 /// - Rewrites `output_dir/sweep.csv` (SweepTable) atomically after each
 ///   point, so a killed sweep leaves a valid table (its rest pending).
 /// Returns 0 when every point completed, else the highest exit status of

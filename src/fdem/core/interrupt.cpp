@@ -1,0 +1,33 @@
+#include "fdem/core/interrupt.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+namespace {
+
+volatile std::sig_atomic_t received = 0;
+
+extern "C" void on_signal(int signal) {
+  if (received != 0) _exit(exit_interrupted);  // async-signal-safe, no flushing
+  received = signal;
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  struct sigaction action = {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+int interrupt_signal() { return received; }
+
+}  // namespace fdem

@@ -1,0 +1,104 @@
+#include "fdem/solver/resource_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+namespace {
+
+constexpr double kNumber = 24;  ///< bytes of one number in a CSV or .vtu file
+
+/// Bytes of an integer up to `n` and its separator.
+double index_bytes(std::size_t n) { return double(std::to_string(n).size() + 1); }
+
+std::string bytes_text(double bytes) {
+  std::ostringstream o;
+  o.precision(3);
+  if (bytes >= 1e9)
+    o << bytes / 1e9 << " GB";
+  else if (bytes >= 1e6)
+    o << bytes / 1e6 << " MB";
+  else
+    o << bytes / 1e3 << " kB";
+  return o.str();
+}
+
+/// Rows of a file written every `every` steps from step 0 in `steps` steps.
+double rows(std::size_t steps, int every) {
+  return std::ceil(double(steps) / double(std::max(every, 1)));
+}
+
+void refuse_elements(const Case& c, double elements, const std::string& how) {
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << how << " " << elements << " elements, above limits.max_elements = "
+      << c.limits.max_elements << "; raise limits.max_elements";
+  if (c.geometry.mesh.empty()) msg << " or use a coarser geometry.mesh_size";
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
+void check_planned_mesh(const Case& c) {
+  if (!c.geometry.mesh.empty()) return;
+  const GeometrySpec& g = c.geometry;
+  const double elements = g.width * g.height / (std::sqrt(3.0) / 4.0 * g.mesh_size * g.mesh_size);
+  if (elements > double(c.limits.max_elements)) {
+    std::ostringstream how;
+    how.precision(4);
+    how << "geometry.mesh_size = " << g.mesh_size << " m would mesh the plate into about";
+    refuse_elements(c, std::round(elements), how.str());
+  }
+}
+
+void check_mesh_size(const Case& c, const Mesh& mesh) {
+  if (mesh.element_count() > std::size_t(c.limits.max_elements))
+    refuse_elements(c, double(mesh.element_count()), "the mesh has");
+}
+
+OutputEstimate estimate_output(const Simulation& sim) {
+  const Case& c = sim.config();
+  const std::size_t steps = sim.total_steps();
+  OutputEstimate e;
+  if (c.output.fields_every > 0 && steps > 0) {
+    e.snapshots = (steps - 1) / std::size_t(c.output.fields_every) + 1;
+    // Per node: position, displacement and velocity (2 numbers each, a
+    // padding 0 and a newline) and with contact the contact force and
+    // in_contact, zero away from the crack faces (a few bytes). Per
+    // element: 3 node indices, an offset, a type and the stress (3).
+    const std::size_t nodes = sim.mesh().node_count(), elements = sim.mesh().element_count();
+    const double per_node = 6 * kNumber + 8 + (sim.contact() ? 10 : 0);
+    const double per_element = 3 * index_bytes(nodes) + index_bytes(3 * elements) + 2 + 3 * kNumber;
+    e.snapshot = per_node * double(nodes) + per_element * double(elements);
+  }
+  int sensor_every = 0;
+  for (const SensorSpec& s : c.sensors)
+    sensor_every = sensor_every ? std::min(sensor_every, s.every) : s.every;
+  if (sensor_every) e.csv += rows(steps, sensor_every) * kNumber * double(1 + 4 * c.sensors.size());
+  e.csv += rows(steps, c.output.energy_every) * kNumber * 7;
+  e.csv += double(sim.mesh().cracks.size()) * rows(steps, c.monitors.every) * kNumber *
+           double(2 * c.monitors.crack_pairs + 3);
+  return e;
+}
+
+void check_output_size(const Simulation& sim) {
+  const OutputEstimate e = estimate_output(sim);
+  const double limit = sim.config().limits.max_output_bytes;
+  if (e.total() <= limit) return;
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << "the run would write about " << bytes_text(e.total()) << " (";
+  if (e.snapshots > 0)
+    msg << "fields/*.vtu: " << e.snapshots << " snapshots of about " << bytes_text(e.snapshot)
+        << ", ";
+  msg << "CSV files: " << bytes_text(e.csv) << "), above limits.max_output_bytes = " << limit
+      << "; raise limits.max_output_bytes";
+  if (e.snapshots > 0) msg << ", or write fewer snapshots with a larger output.fields_every";
+  throw InputError(msg.str());
+}
+
+}  // namespace fdem

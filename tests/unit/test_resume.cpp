@@ -1,0 +1,168 @@
+// Checkpoint and resume through the fdem program (issue 6): a run killed by
+// SIGTERM or SIGKILL and resumed writes the same bytes as a run never
+// interrupted; a corrupt or foreign checkpoint is refused with exit 2.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_fdem.hpp"
+#include "support/spawn_fdem.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fdem::test::fdem;
+using fdem::test::read;
+using Json = nlohmann::json;
+
+const std::string kCracked = (fs::path(FDEM_TEST_DATA) / "small_cracked.toml").string();
+const std::string kPlate = (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string();
+
+/// The cracked plate for about a second: 16,600 steps with clapping and
+/// rubbing faces (friction history), 5 VTU snapshots, and a checkpoint
+/// every 0.3 s of wall time. A sensor row every step fills the 64 KiB
+/// buffer of sensors.csv every ~0.1 s, so a run killed between two
+/// checkpoints has rows on disk past the last one, which a resume must cut.
+const std::string kLong =
+    "--quiet --threads 1 --set time.duration=2e-4 --set output.fields_every=4000 "
+    "--set output.checkpoint_every=0.3 --set sensors.0.every=1";
+
+Json summary_numbers(const fs::path& dir) {
+  Json j = Json::parse(read(dir / "summary.json"));
+  j.erase("performance");  // timings
+  j.erase("checkpoint");   // how often it was written, and when it resumed
+  return j;
+}
+
+/// Every file of a run's output, but the checkpoint and the timings, is
+/// byte for byte the same in `a` and `b`.
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  std::size_t compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path rel = fs::relative(entry.path(), a);
+    if (rel == "summary.json" || rel == "checkpoint.bin") continue;
+    ASSERT_TRUE(fs::exists(b / rel)) << rel;
+    EXPECT_TRUE(read(entry.path()) == read(b / rel)) << rel << " differs";
+    ++compared;
+  }
+  // case.resolved.toml, sensors.csv, energy.csv, crack_mid.csv,
+  // spectrum.csv, fields.pvd and 5 snapshots.
+  EXPECT_EQ(compared, 11u);
+  EXPECT_EQ(summary_numbers(a), summary_numbers(b));
+  EXPECT_FALSE(fs::exists(b / "checkpoint.bin.tmp"));
+}
+
+/// The uninterrupted reference run.
+fs::path reference(const std::string& name) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_resume_ref_" + name);
+  const auto r = fdem("run " + kCracked + " -o " + dir.string() + " " + kLong);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir;
+}
+
+TEST(Resume, AfterSigtermTheResumedRunIsBitIdentical) {
+  const fs::path ref = reference("term");
+  const fs::path dir = fdem::test::scratch_dir("fdem_resume_term");
+  fdem::test::Spawned run("run " + kCracked + " -o " + dir.string() + " " + kLong);
+  ASSERT_TRUE(run.wait_for_file(dir / "checkpoint.bin")) << "the run ended before its first checkpoint";
+  run.signal(SIGTERM);
+  ASSERT_EQ(run.wait(), 130);
+  // The interrupted run finished its step, saved and said so.
+  const Json s = Json::parse(read(dir / "summary.json"));
+  EXPECT_FALSE(s["complete"].get<bool>());
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  EXPECT_LT(s["time"]["steps"].get<int>(), s["time"]["steps_planned"].get<int>());
+  EXPECT_FALSE(fs::exists(dir / "spectrum.csv"));
+
+  const auto r = fdem("run --resume " + dir.string() + " --quiet --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json resumed = Json::parse(read(dir / "summary.json"));
+  EXPECT_TRUE(resumed["complete"].get<bool>());
+  EXPECT_EQ(resumed["checkpoint"]["resumed_at_step"], s["time"]["steps"]);
+  expect_same_outputs(ref, dir);
+}
+
+TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
+  const fs::path ref = reference("kill");
+  const fs::path dir = fdem::test::scratch_dir("fdem_resume_kill");
+  fdem::test::Spawned run("run " + kCracked + " -o " + dir.string() + " " + kLong);
+  ASSERT_TRUE(run.wait_for_file(dir / "checkpoint.bin")) << "the run ended before its first checkpoint";
+  // Let it write rows past the checkpoint: the resumed run must cut them.
+  const auto rows_at_checkpoint = fs::file_size(dir / "sensors.csv");
+  while (run.running() && fs::file_size(dir / "sensors.csv") <= rows_at_checkpoint)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  run.signal(SIGKILL);
+  ASSERT_EQ(run.wait(), 128 + SIGKILL) << "the run ended before it was killed";
+  EXPECT_FALSE(Json::parse(read(dir / "summary.json"))["complete"].get<bool>());
+
+  const auto r = fdem("run --resume " + dir.string() + " --quiet --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json resumed = Json::parse(read(dir / "summary.json"));
+  EXPECT_GT(resumed["checkpoint"]["resumed_at_step"].get<int>(), 0);
+  expect_same_outputs(ref, dir);
+}
+
+/// A complete short run of `case_file` into a fresh folder.
+fs::path complete_run(const std::string& case_file, const std::string& name) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_resume_" + name);
+  const auto r = fdem("run " + case_file + " -o " + dir.string() + " --quiet");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
+  return dir;
+}
+
+/// `fdem run --resume dir` exits 2 naming the checkpoint, `why` in the
+/// message, and leaves summary.json as it was.
+void expect_refused(const fs::path& dir, const std::string& why) {
+  const std::string before = read(dir / "summary.json");
+  const auto r = fdem("run --resume " + dir.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "checkpoint.bin").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+  EXPECT_EQ(read(dir / "summary.json"), before);
+}
+
+TEST(Resume, CorruptOrForeignCheckpointsAreRefusedWithExit2) {
+  const fs::path dir = complete_run(kCracked, "corrupt");
+  const fs::path file = dir / "checkpoint.bin";
+  const std::string good = read(file);
+
+  // Resuming a complete run from its final checkpoint redoes nothing and
+  // changes nothing.
+  const std::string sensors = read(dir / "sensors.csv");
+  const auto ok = fdem("run --resume " + dir.string() + " --quiet");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(read(dir / "sensors.csv"), sensors);
+
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() / 2);
+  expect_refused(dir, "truncated");
+
+  std::string flipped = good;
+  flipped[good.size() / 3] = char(flipped[good.size() / 3] ^ 0x10);
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << flipped;
+  expect_refused(dir, "checksum mismatch");
+
+  const fs::path other = complete_run(kPlate, "other");
+  fs::copy_file(other / "checkpoint.bin", file, fs::copy_options::overwrite_existing);
+  expect_refused(dir, "another case");
+
+  fs::remove(file);
+  expect_refused(dir, "cannot read");
+}
+
+TEST(Resume, ResumeTakesNoCaseFileAndNeedsAnOutputFolder) {
+  const auto both = fdem("run " + kCracked + " --resume /tmp");
+  EXPECT_EQ(both.status, 2) << both.err;
+  const auto none = fdem("run");
+  EXPECT_EQ(none.status, 2) << none.err;
+  const auto missing = fdem("run --resume /nonexistent/fdem_out");
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/fdem_out/case.resolved.toml"), std::string::npos)
+      << missing.err;
+}
+
+}  // namespace
