@@ -10,6 +10,7 @@
 #include "fdem/mesh/mesh_builder.hpp"
 #include "fdem/solver/resource_limits.hpp"
 
+#include "support/expect_input_error.hpp"
 #include "support/run_fdem.hpp"
 
 namespace {
@@ -92,15 +93,17 @@ TEST(ResourceLimits, TooMuchOutputIsRefusedBeforeTheRunNamingTheKeys) {
 }
 
 TEST(ResourceLimits, BadLimitsNameTheirKey) {
-  const auto r = fdem("run " + kCracked + " --set limits.max_elements=0");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("limits.max_elements: must be >= 1"), std::string::npos) << r.err;
-  const auto b = fdem("run " + kCracked + " --set limits.max_output_bytes=-1");
-  EXPECT_EQ(b.status, 2);
-  EXPECT_NE(b.err.find("limits.max_output_bytes: must be > 0"), std::string::npos) << b.err;
-  const auto k = fdem("run " + kCracked + " --set output.checkpoint_every=-1");
-  EXPECT_EQ(k.status, 2);
-  EXPECT_NE(k.err.find("output.checkpoint_every: must be >= 0"), std::string::npos) << k.err;
+  const auto read_with = [](const std::string& set) {
+    return [set] { fdem::read_case(kCracked, {set}, nullptr); };
+  };
+  using fdem::test::expect_input_error;
+  expect_input_error(read_with("limits.max_elements=0"), "limits.max_elements: must be >= 1");
+  expect_input_error(read_with("limits.max_output_bytes=-1"),
+                     "limits.max_output_bytes: must be > 0");
+  expect_input_error(read_with("output.checkpoint_every=-1"),
+                     "output.checkpoint_every: must be >= 0");
+  expect_input_error(read_with("limits.max_element=1"),
+                     "unknown key 'limits.max_element' (did you mean 'limits.max_elements'?)");
 }
 
 TEST(ResourceLimits, SummaryReportsThePeakMemory) {

@@ -21,14 +21,21 @@ using Json = nlohmann::json;
 const std::string kCracked = (fs::path(FDEM_TEST_DATA) / "small_cracked.toml").string();
 const std::string kPlate = (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string();
 
-/// The cracked plate for about a second: 16,600 steps with clapping and
-/// rubbing faces (friction history), 5 VTU snapshots, and a checkpoint
-/// every 0.3 s of wall time. A sensor row every step fills the 64 KiB
-/// buffer of sensors.csv every ~0.1 s, so a run killed between two
+/// The cracked plate for 0.4-2 s: 9,987 steps with clapping and rubbing
+/// faces (friction history), 5 VTU snapshots, and a checkpoint every 0.1 s
+/// of wall time. A crack-monitor row every step fills the 64 KiB buffer of
+/// crack_mid.csv every 160 steps (5-40 ms), so a run killed between two
 /// checkpoints has rows on disk past the last one, which a resume must cut.
 const std::string kLong =
-    "--quiet --threads 1 --set time.duration=2e-4 --set output.fields_every=4000 "
-    "--set output.checkpoint_every=0.3 --set sensors.0.every=1";
+    "--quiet --threads 1 --set time.duration=1.2e-4 --set output.fields_every=2000 "
+    "--set output.checkpoint_every=0.1 --set monitors.every=1";
+
+/// The time in the last row of a CSV file [s].
+double last_time(const fs::path& csv) {
+  const std::string text = read(csv);
+  const std::size_t start = text.rfind('\n', text.size() - 2) + 1;
+  return std::stod(text.substr(start, text.find(',', start) - start));
+}
 
 Json summary_numbers(const fs::path& dir) {
   Json j = Json::parse(read(dir / "summary.json"));
@@ -92,17 +99,24 @@ TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
   fdem::test::Spawned run("run " + kCracked + " -o " + dir.string() + " " + kLong);
   ASSERT_TRUE(run.wait_for_file(dir / "checkpoint.bin")) << "the run ended before its first checkpoint";
   // Let it write rows past the checkpoint: the resumed run must cut them.
-  const auto rows_at_checkpoint = fs::file_size(dir / "sensors.csv");
-  while (run.running() && fs::file_size(dir / "sensors.csv") <= rows_at_checkpoint)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const fs::path crack = dir / "crack_mid.csv";
+  const auto rows_at_checkpoint = fs::file_size(crack);
+  while (run.running() && fs::file_size(crack) <= rows_at_checkpoint)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   run.signal(SIGKILL);
   ASSERT_EQ(run.wait(), 128 + SIGKILL) << "the run ended before it was killed";
   EXPECT_FALSE(Json::parse(read(dir / "summary.json"))["complete"].get<bool>());
+  const double killed_at = last_time(crack);
 
   const auto r = fdem("run --resume " + dir.string() + " --quiet --threads 1");
   ASSERT_EQ(r.status, 0) << r.err;
   const Json resumed = Json::parse(read(dir / "summary.json"));
-  EXPECT_GT(resumed["checkpoint"]["resumed_at_step"].get<int>(), 0);
+  const double resumed_at =
+      resumed["checkpoint"]["resumed_at_step"].get<double>() * resumed["time"]["dt"].get<double>();
+  EXPECT_GT(resumed_at, 0.0);
+  // The killed run had written rows past its checkpoint (the next 64 KiB
+  // came before the next checkpoint): the identity below needs them cut.
+  EXPECT_GT(killed_at, resumed_at);
   expect_same_outputs(ref, dir);
 }
 

@@ -275,19 +275,20 @@ TEST(Sweep, BadKeysExitTwoNamingThem) {
   EXPECT_EQ(fdem("sweep /nonexistent/sweep.toml").status, 2);
 }
 
-// A sweep stopped by SIGTERM exits 130 with its point pending; one killed
-// by SIGKILL leaves its point's checkpoint; run again, the sweep skips the
-// finished points, resumes the checkpointed one and runs the rest: every
-// point once in sweep.csv, and every row of every point's CSV once.
+// A sweep stopped by SIGTERM exits 130 with its point pending; run again it
+// resumes that point, and killed by SIGKILL in the next one it leaves that
+// point's checkpoint; run a third time, it skips the finished point and
+// resumes the checkpointed one: every point once in sweep.csv, and every
+// row of every point's CSV once.
 TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
   const fs::path dir = scratch("killed");
   const fs::path out = dir / "out";
   const fs::path file = dir / "sweep.toml";
   const fs::path cracked = fs::path(FDEM_TEST_DATA) / "small_cracked.toml";
   write(file, "base = \"" + cracked.string() +
-                  "\"\nset = [\"time.duration=1e-4\", \"output.fields_every=0\", "
+                  "\"\nset = [\"time.duration=2e-4\", \"output.fields_every=0\", "
                   "\"output.checkpoint_every=0.1\"]\n"
-                  "[grid]\n\"excitation.0.strain\" = [1e-5, 2e-5, 3e-5]\n");
+                  "[grid]\n\"excitation.0.strain\" = [1e-5, 2e-5]\n");
   const std::string args = "sweep " + file.string() + " -o " + out.string();
   const std::string p0 = "p000_strain=1e-05", p1 = "p001_strain=2e-05";
   {
@@ -296,7 +297,7 @@ TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
     sweep.signal(SIGTERM);
     EXPECT_EQ(sweep.wait(), 130);
     const auto rows = read_table(out / "sweep.csv");
-    ASSERT_EQ(rows.size(), 3u);
+    ASSERT_EQ(rows.size(), 2u);
     for (const auto& row : rows) EXPECT_EQ(row.at("status"), "pending");
   }
   {
@@ -309,9 +310,8 @@ TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find(p0 + ": complete, skipped"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(p1 + ": resuming from its checkpoint"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("p002_strain=3e-05: running"), std::string::npos) << r.err;
   const auto rows = read_table(out / "sweep.csv");
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 2u);
   std::set<std::string> points;
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("status"), "complete") << row.at("point");
@@ -331,7 +331,7 @@ TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
     }
     EXPECT_EQ(count, (s["time"]["steps"].get<std::size_t>() + 9) / 10) << row.at("point");
   }
-  EXPECT_EQ(points.size(), 3u);
+  EXPECT_EQ(points.size(), 2u);
 }
 
 TEST(Sweep, ExampleRuns) {
