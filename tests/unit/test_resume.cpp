@@ -3,10 +3,12 @@
 // interrupted; a corrupt or foreign checkpoint is refused with exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/run_fdem.hpp"
 #include "support/spawn_fdem.hpp"
@@ -120,6 +122,29 @@ TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
   expect_same_outputs(ref, dir);
 }
 
+// Two signals in a row: the second ends fdem at once in the handler (or,
+// when the kernel merges the two, the first stops the run cleanly); either
+// way the status is 130 and every file is valid: CSV files end on whole
+// rows, summary.json parses.
+TEST(Resume, TwoSignalsInARowExit130LeavingValidFiles) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_resume_twice");
+  fdem::test::Spawned run("run " + kCracked + " -o " + dir.string() + " " + kLong);
+  ASSERT_TRUE(run.wait_for_file(dir / "checkpoint.bin")) << "the run ended before its first checkpoint";
+  run.signal(SIGTERM);
+  run.signal(SIGTERM);
+  EXPECT_EQ(run.wait(), 130);
+  EXPECT_FALSE(Json::parse(read(dir / "summary.json"))["complete"].get<bool>());
+  for (const char* csv : {"sensors.csv", "energy.csv", "crack_mid.csv"}) {
+    const std::string text = read(dir / csv);
+    ASSERT_FALSE(text.empty()) << csv;
+    EXPECT_EQ(text.back(), '\n') << csv;
+    const auto commas = std::count(text.begin(), text.begin() + long(text.find('\n')), ',');
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+      ASSERT_EQ(std::count(line.begin(), line.end(), ','), commas) << csv << ": " << line;
+  }
+}
+
 /// A complete short run of `case_file` into a fresh folder.
 fs::path complete_run(const std::string& case_file, const std::string& name) {
   const fs::path dir = fdem::test::scratch_dir("fdem_resume_" + name);
@@ -166,6 +191,20 @@ TEST(Resume, CorruptOrForeignCheckpointsAreRefusedWithExit2) {
 
   fs::remove(file);
   expect_refused(dir, "cannot read");
+
+  // A sound checkpoint whose output files are gone or cut short.
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << good;
+  const std::string crack = read(dir / "crack_mid.csv");
+  std::ofstream(dir / "crack_mid.csv", std::ios::trunc) << crack.substr(0, crack.size() / 2);
+  auto r = fdem("run --resume " + dir.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "crack_mid.csv").string() + ": shorter than the checkpoint records"),
+            std::string::npos)
+      << r.err;
+  fs::remove(dir / "energy.csv");
+  r = fdem("run --resume " + dir.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "energy.csv").string() + ": missing"), std::string::npos) << r.err;
 }
 
 TEST(Resume, ResumeTakesNoCaseFileAndNeedsAnOutputFolder) {

@@ -22,6 +22,8 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     : path_(path), columns_(columns.size()) {
   const bool create = open == CsvOpen::create;
   fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | (create ? O_CREAT | O_TRUNC : 0), 0644);
+  if (fd_ < 0 && !create && errno == ENOENT)
+    throw InputError(path + ": missing; resuming needs the files the checkpoint was written with");
   if (fd_ < 0)
     throw OutputError("cannot " + std::string(create ? "create" : "reopen") + " '" + path +
                       "': " + std::strerror(errno));

@@ -22,7 +22,8 @@ class CsvWriter {
  public:
   /// Opens `path` (CsvOpen::create: creates or truncates it and writes the
   /// header row; CsvOpen::resume: opens the existing file, unchanged until
-  /// load()). Throws OutputError naming the file.
+  /// load()). Throws OutputError naming the file, or InputError when the
+  /// file to resume is missing.
   CsvWriter(const std::string& path, const std::vector<std::string>& columns,
             CsvOpen open = CsvOpen::create);
   ~CsvWriter();
