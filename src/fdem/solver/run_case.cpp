@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -255,7 +256,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   r.outputs_started = true;
   const auto wall = [&] { return earlier_s + seconds_since(start); };
   write_summary(o.output_dir, c, r, false, "");
-  Progress progress(sim.total_steps(), sim.dt(), !o.quiet);
+  Progress progress(sim.total_steps(), sim.dt(), !o.quiet, sim.step_index());
   const double every = c.output.checkpoint_every;
   auto last_checkpoint = Clock::now();
   try {
@@ -320,9 +321,10 @@ int run_case(const Case& c, const RunOptions& o) {
     write_summary(o.output_dir, c, r, !r.interrupted, "");
     if (!r.interrupted) return exit_ok;
     std::fprintf(stderr,
-                 "fdem: interrupted (signal %d) at step %zu of %zu: state saved in %s; continue "
+                 "fdem: interrupted by %s at step %zu of %zu: state saved in %s; continue "
                  "with: fdem run --resume %s\n",
-                 interrupt_signal(), r.sim->step_index(), r.sim->total_steps(),
+                 interrupt_signal() == SIGINT ? "SIGINT" : "SIGTERM", r.sim->step_index(),
+                 r.sim->total_steps(),
                  checkpoint_path(o.output_dir).c_str(), o.output_dir.c_str());
     return exit_interrupted;
   } catch (const std::exception& e) {
