@@ -54,7 +54,9 @@ TEST(ResourceLimits, TheElementLimitCountsTheBuiltMesh) {
 
 TEST(ResourceLimits, TheOutputEstimateErrsHighByLessThanHalf) {
   const fs::path dir = fdem::test::scratch_dir("fdem_limits_estimate");
-  const std::vector<std::string> set = {"output.fields_every=100"};
+  // Snapshots every 50 steps inside [1, 4] us: steps 100 to 300 of dt = 12 ns.
+  const std::vector<std::string> set = {"output.fields_every=50",
+                                        "output.fields_window=[1e-6,4e-6]"};
   std::string sets;
   for (const auto& s : set) sets += " --set " + s;
   ASSERT_EQ(fdem("run " + kCracked + " -o " + dir.string() + " --quiet" + sets).status, 0);
@@ -73,6 +75,7 @@ TEST(ResourceLimits, TheOutputEstimateErrsHighByLessThanHalf) {
   // padding, contact forces away from the crack) and short coordinates
   // are shorter, so the estimate errs high, as a guard should, but by
   // less than half (measured: +23% for the snapshots, +11% for the CSV).
+  EXPECT_EQ(snapshots, 5u);
   EXPECT_EQ(e.snapshots, snapshots);
   EXPECT_GT(e.snapshot * double(e.snapshots) / vtu, 0.95);
   EXPECT_LT(e.snapshot * double(e.snapshots) / vtu, 1.5);

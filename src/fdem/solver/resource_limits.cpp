@@ -64,8 +64,13 @@ OutputEstimate estimate_output(const Simulation& sim) {
   const Case& c = sim.config();
   const std::size_t steps = sim.total_steps();
   OutputEstimate e;
-  if (c.output.fields_every > 0 && steps > 0) {
-    e.snapshots = (steps - 1) / std::size_t(c.output.fields_every) + 1;
+  if (c.output.fields_every > 0) {
+    // The steps n = k fields_every with t0 <= n dt < t1 (FieldWriter).
+    const std::size_t every = std::size_t(c.output.fields_every);
+    for (std::size_t n = 0; n < steps; n += every) {
+      const double t = double(n) * sim.dt();
+      if (t >= c.output.fields_window[0] && t < c.output.fields_window[1]) ++e.snapshots;
+    }
     // Per node: position, displacement and velocity (2 numbers each, a
     // padding 0 and a newline) and with contact the contact force and
     // in_contact, zero away from the crack faces (a few bytes). Per
@@ -73,7 +78,7 @@ OutputEstimate estimate_output(const Simulation& sim) {
     const std::size_t nodes = sim.mesh().node_count(), elements = sim.mesh().element_count();
     const double per_node = 6 * kNumber + 8 + (sim.contact() ? 10 : 0);
     const double per_element = 3 * index_bytes(nodes) + index_bytes(3 * elements) + 2 + 3 * kNumber;
-    e.snapshot = per_node * double(nodes) + per_element * double(elements);
+    if (e.snapshots > 0) e.snapshot = per_node * double(nodes) + per_element * double(elements);
   }
   int sensor_every = 0;
   for (const SensorSpec& s : c.sensors)
