@@ -121,6 +121,13 @@ struct OutputSpec {
   /// one cycle); the reader fills [0, time.duration] when absent.
   std::array<double, 2> fields_window = {0.0, 0.0};
   int energy_every = 50;  ///< steps between energy.csv rows
+  double checkpoint_every = 300.0;  ///< wall time between checkpoints [s], 0 = only at the end
+};
+
+/// `[limits]`: resource guards, checked before the run starts.
+struct LimitsSpec {
+  int max_elements = 5'000'000;       ///< largest mesh, in triangles
+  double max_output_bytes = 20e9;     ///< largest estimated output (VTU + CSV) [bytes]
 };
 
 /// `[body_force]`.
@@ -145,6 +152,7 @@ struct Case {
   ContactSpec contact;
   MonitorSpec monitors;
   AnalysisSpec analysis;
+  LimitsSpec limits;
 };
 
 /// Reads a case file, applies `--set key.path=value` overrides in order, and

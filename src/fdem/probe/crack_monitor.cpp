@@ -51,12 +51,12 @@ double difference(const FacePoint& up, const FacePoint& low, const double* w,
 }  // namespace
 
 CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
-                           const std::string& path)
+                           const std::string& path, CsvOpen open)
     : name_(crack.name),
       normal_(crack.normal),
       tangent_(crack.tangent),
       every_(every),
-      csv_(path, columns(pairs)),
+      csv_(path, columns(pairs), open),
       window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)) {
   if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
     throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
@@ -125,6 +125,22 @@ std::string CrackMonitor::contact_extent() const {
   const auto touching = std::count_if(f.begin(), f.end(), [](double x) { return x > 0; });
   if (touching == 0) return "none";
   return std::size_t(touching) == f.size() ? "full" : "partial";
+}
+
+void CrackMonitor::save(BinaryWriter& out) {
+  out.put(fn_max_);
+  out.put(ft_max_);
+  out.put(ratio_max_);
+  window_.save(out);
+  csv_.save(out);
+}
+
+void CrackMonitor::load(BinaryReader& in) {
+  fn_max_ = in.get<double>();
+  ft_max_ = in.get<double>();
+  ratio_max_ = in.get<double>();
+  window_.load(in);
+  csv_.load(in);
 }
 
 }  // namespace fdem
