@@ -153,6 +153,33 @@ TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
   EXPECT_EQ(csv[0], csv[1]);
 }
 
+// The same promise with contact: a closed crack that the wave presses, on a
+// mesh fine enough (about 12,800 triangles) that the element pass is split
+// between the threads. Runs 1 and 3 repeat run 2's input on one thread, so
+// a difference between them would be non-determinism within a thread count.
+TEST(Run, CrackedPlateIsBitIdenticalForOneAndTwoThreadsAndRepeats) {
+  std::string sensors[3], crack[3];
+  const int threads[3] = {1, 2, 1};
+  for (int i = 0; i < 3; ++i) {
+    const fs::path out = scratch("cracked_threads" + std::to_string(i));
+    const Result r = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
+                          out.string() + " --set geometry.mesh_size=0.1e-3" +
+                          " --set sensors.0.every=1 --set monitors.every=1" +
+                          " --set output.fields_every=0 --threads " + std::to_string(threads[i]));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto s = nlohmann::json::parse(read(out / "summary.json"));
+    ASSERT_GT(s["mesh"]["elements"].get<int>(), 12000);
+    ASSERT_GT(s["cracks"]["mid"]["FN_max"].get<double>(), 0.0);
+    sensors[i] = read(out / "sensors.csv");
+    crack[i] = read(out / "crack_mid.csv");
+  }
+  EXPECT_GT(crack[0].size(), 10000u);
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_EQ(sensors[0], sensors[i]) << "run " << i;
+    EXPECT_EQ(crack[0], crack[i]) << "run " << i;
+  }
+}
+
 }  // namespace
 
 namespace {

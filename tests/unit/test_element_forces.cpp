@@ -222,7 +222,7 @@ TEST(ElementSet, ColoursShareNoNode) {
   for (std::size_t c = 0; c < s.colour_count(); ++c) {
     std::vector<int> seen(m.node_count(), 0);
     for (std::size_t k = s.colour_begin[c]; k < s.colour_begin[c + 1]; ++k)
-      for (int32_t n : {s.n0[k], s.n1[k], s.n2[k]}) ASSERT_EQ(seen[n]++, 0);
+      for (uint32_t d : {s.d0[k], s.d1[k], s.d2[k]}) ASSERT_EQ(seen[d / 2]++, 0);
   }
   EXPECT_LE(s.colour_count(), 12u);
 }

@@ -30,14 +30,6 @@ template <class T>
 constexpr long lanes_of = std::is_same_v<T, double> ? 1 : kLanes;
 
 template <class T>
-inline void set_lane(T& x, long l, double value) {
-  if constexpr (std::is_same_v<T, double>)
-    x = value;
-  else
-    x[l] = value;
-}
-
-template <class T>
 inline double get_lane(const T& x, long l) {
   if constexpr (std::is_same_v<T, double>)
     return x;
@@ -58,9 +50,9 @@ inline T load(const double* p) {
 /// lets the compiler schedule the next element's loads past this one's
 /// stores.
 struct ElementView {
-  const int32_t* __restrict n0;
-  const int32_t* __restrict n1;
-  const int32_t* __restrict n2;
+  const uint32_t* __restrict d0;
+  const uint32_t* __restrict d1;
+  const uint32_t* __restrict d2;
   const double* __restrict g00;
   const double* __restrict g01;
   const double* __restrict g10;
@@ -68,34 +60,75 @@ struct ElementView {
   const double* __restrict area0;
 
   explicit ElementView(const ElementSet& s)
-      : n0(s.n0.data()), n1(s.n1.data()), n2(s.n2.data()), g00(s.g00.data()),
+      : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), g00(s.g00.data()),
         g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
 };
 
 /// Node dof indices of elements k .. k + lanes - 1.
 template <class T>
 struct Corners {
-  int32_t i0[lanes_of<T>], i1[lanes_of<T>], i2[lanes_of<T>];
+  uint32_t i0[lanes_of<T>], i1[lanes_of<T>], i2[lanes_of<T>];
 };
+
+using LaneIndex = int64_t __attribute__((vector_size(32)));
+using Pair = double __attribute__((vector_size(16)));
+
+/// The x and y of one corner node of each lane: w[i[l]] and w[i[l] + 1].
+/// For the lanes, each node's (x, y) pair is one 16-byte load; the pairs of
+/// lanes (0, 2) and (1, 3) fill two vectors, and one unpack of each half
+/// gives (x0, x1, x2, x3) and (y0, y1, y2, y3).
+template <class T>
+inline void gather_xy(const double* __restrict w, const uint32_t* i, T& x, T& y) {
+  if constexpr (std::is_same_v<T, double>) {
+    x = w[i[0]];
+    y = w[i[0] + 1];
+  } else {
+    const T a = __builtin_shufflevector(load<Pair>(w + i[0]), load<Pair>(w + i[2]), 0, 1, 2, 3);
+    const T b = __builtin_shufflevector(load<Pair>(w + i[1]), load<Pair>(w + i[3]), 0, 1, 2, 3);
+    x = __builtin_shuffle(a, b, LaneIndex{0, 4, 2, 6});
+    y = __builtin_shuffle(a, b, LaneIndex{1, 5, 3, 7});
+  }
+}
+
+/// w[0] += p[0], w[1] += p[1] as one 16-byte load, add and store.
+inline void add_pair(double* __restrict w, Pair p) {
+  p += load<Pair>(w);
+  std::memcpy(w, &p, sizeof p);
+}
+
+/// w[i[l]] += x[l], w[i[l] + 1] += y[l] for each lane, lane by lane; the
+/// inverse unpack of gather_xy gives each lane's (x, y) as one pair.
+template <class T>
+inline void scatter_add_xy(double* __restrict w, const uint32_t* i, const T& x, const T& y) {
+  if constexpr (std::is_same_v<T, double>) {
+    w[i[0]] += x;
+    w[i[0] + 1] += y;
+  } else {
+    const T a = __builtin_shuffle(x, y, LaneIndex{0, 4, 2, 6});  // x0 y0 x2 y2
+    const T b = __builtin_shuffle(x, y, LaneIndex{1, 5, 3, 7});  // x1 y1 x3 y3
+    add_pair(w + i[0], __builtin_shufflevector(a, a, 0, 1));
+    add_pair(w + i[1], __builtin_shufflevector(b, b, 0, 1));
+    add_pair(w + i[2], __builtin_shufflevector(a, a, 2, 3));
+    add_pair(w + i[3], __builtin_shufflevector(b, b, 2, 3));
+  }
+}
 
 /// H and dF/dt of elements k.. (one per lane): [w1 - w0, w2 - w0] F0^{-1}
 /// for w = u, v. Without velocity, dF/dt is left zero (nothing reads it).
 template <bool with_velocity, class T>
 inline KinematicsOf<T> kinematics(const ElementView& s, long k, const Corners<T>& c,
                                   const double* __restrict u, const double* __restrict v) {
-  T a1x, a1y, a2x, a2y, b1x{}, b1y{}, b2x{}, b2y{};
-  for (long l = 0; l < lanes_of<T>; ++l) {
-    const int32_t i0 = c.i0[l], i1 = c.i1[l], i2 = c.i2[l];
-    set_lane(a1x, l, u[i1] - u[i0]);
-    set_lane(a1y, l, u[i1 + 1] - u[i0 + 1]);
-    set_lane(a2x, l, u[i2] - u[i0]);
-    set_lane(a2y, l, u[i2 + 1] - u[i0 + 1]);
-    if constexpr (with_velocity) {
-      set_lane(b1x, l, v[i1] - v[i0]);
-      set_lane(b1y, l, v[i1 + 1] - v[i0 + 1]);
-      set_lane(b2x, l, v[i2] - v[i0]);
-      set_lane(b2y, l, v[i2 + 1] - v[i0 + 1]);
-    }
+  T x0, y0, x1, y1, x2, y2;
+  gather_xy(u, c.i0, x0, y0);
+  gather_xy(u, c.i1, x1, y1);
+  gather_xy(u, c.i2, x2, y2);
+  const T a1x = x1 - x0, a1y = y1 - y0, a2x = x2 - x0, a2y = y2 - y0;
+  T b1x{}, b1y{}, b2x{}, b2y{};
+  if constexpr (with_velocity) {
+    gather_xy(v, c.i0, x0, y0);
+    gather_xy(v, c.i1, x1, y1);
+    gather_xy(v, c.i2, x2, y2);
+    b1x = x1 - x0, b1y = y1 - y0, b2x = x2 - x0, b2y = y2 - y0;
   }
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
   const T g10 = load<T>(s.g10 + k), g11 = load<T>(s.g11 + k);
@@ -114,9 +147,9 @@ template <class T>
 inline Corners<T> corners(const ElementView& s, long k) {
   Corners<T> c;
   for (long l = 0; l < lanes_of<T>; ++l) {
-    c.i0[l] = 2 * s.n0[k + l];
-    c.i1[l] = 2 * s.n1[k + l];
-    c.i2[l] = 2 * s.n2[k + l];
+    c.i0[l] = s.d0[k + l];
+    c.i1[l] = s.d1[k + l];
+    c.i2[l] = s.d2[k + l];
   }
   return c;
 }
@@ -127,11 +160,25 @@ struct PassSums {
   int inverted = 0;
 };
 
+/// The same sums kept per lane through a range, added up once at its end.
+template <class T>
+struct LaneSums {
+  T power{};
+  T inverted{};  ///< count of elements with J <= 0 or a NaN
+
+  void add_to(PassSums& sums) const {
+    for (long l = 0; l < lanes_of<T>; ++l) {
+      sums.power += get_lane(power, l);
+      sums.inverted |= get_lane(inverted, l) > 0.0;
+    }
+  }
+};
+
 /// Forces of elements k .. k + lanes - 1, added to f.
 template <class Law, bool with_damping, class T>
 inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
                            const double* __restrict u, const double* __restrict v,
-                           double* __restrict f, PassSums& sums) {
+                           double* __restrict f, LaneSums<T>& sums) {
   const Corners<T> at = corners<T>(s, k);
   const KinematicsOf<T> kin = kinematics<with_damping>(s, k, at, u, v);
   const T j = Law::jacobian(kin);
@@ -162,17 +209,12 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
     // Viscous power of the eta D stress over the element's current area.
     power = (Law::current_normals ? area * j : area) * c.eta * t.dd;
   }
-  for (long l = 0; l < lanes_of<T>; ++l) {
-    const int32_t i0 = at.i0[l], i1 = at.i1[l], i2 = at.i2[l];
-    f[i0] -= get_lane(f1x, l) + get_lane(f2x, l);
-    f[i0 + 1] -= get_lane(f1y, l) + get_lane(f2y, l);
-    f[i1] += get_lane(f1x, l);
-    f[i1 + 1] += get_lane(f1y, l);
-    f[i2] += get_lane(f2x, l);
-    f[i2 + 1] += get_lane(f2y, l);
-    sums.inverted |= !(get_lane(j, l) > 0.0);
-    if constexpr (with_damping) sums.power += get_lane(power, l);
-  }
+  // No two elements of a colour share a node, so the lanes' adds commute.
+  scatter_add_xy(f, at.i0, -(f1x + f2x), -(f1y + f2y));
+  scatter_add_xy(f, at.i1, f1x, f1y);
+  scatter_add_xy(f, at.i2, f2x, f2y);
+  sums.inverted += j > 0.0 ? T{} : T{} + 1.0;
+  if constexpr (with_damping) sums.power += power;
 }
 
 /// Elements [begin, end) of one colour: groups of four in SIMD lanes, the
@@ -180,19 +222,55 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
 /// which the caller keeps a multiple of four from the colour's start, so
 /// the arithmetic is the same for any thread count.
 template <class Law, bool with_damping>
-void element_range(const ElementView& s, long begin, long end, const ElasticConstants& c,
-                   const double* __restrict u, const double* __restrict v,
-                   double* __restrict f, PassSums& sums) {
+inline void element_range(const ElementView& s, long begin, long end, const ElasticConstants& c,
+                          const double* __restrict u, const double* __restrict v,
+                          double* __restrict f, PassSums& sums) {
+  LaneSums<Lanes> lanes;
+  LaneSums<double> rest;
   long k = begin;
   for (; k + kLanes <= end; k += kLanes)
-    element_forces<Law, with_damping, Lanes>(s, k, c, u, v, f, sums);
-  for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, f, sums);
+    element_forces<Law, with_damping, Lanes>(s, k, c, u, v, f, lanes);
+  for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, f, rest);
+  lanes.add_to(sums);
+  rest.add_to(sums);
+}
+
+/// element_range compiled twice, with everything it calls inlined
+/// (`flatten`): for the baseline x86-64 target, and for AVX2 with FMA,
+/// where the four lanes are one ymm register and a * b + c contracts to
+/// one rounding. The choice is made once per process from the CPU, so a
+/// run is bit-identical for any thread count; two CPUs, one with AVX2 and
+/// one without, differ in the last bits.
+template <class Law, bool with_damping>
+__attribute__((flatten)) void range_generic(const ElementView& s, long begin, long end,
+                                            const ElasticConstants& c, const double* u,
+                                            const double* v, double* f, PassSums& sums) {
+  element_range<Law, with_damping>(s, begin, end, c, u, v, f, sums);
+}
+
+template <class Law, bool with_damping>
+__attribute__((flatten, target("avx2,fma"))) void range_avx2(const ElementView& s, long begin,
+                                                             long end, const ElasticConstants& c,
+                                                             const double* u, const double* v,
+                                                             double* f, PassSums& sums) {
+  element_range<Law, with_damping>(s, begin, end, c, u, v, f, sums);
+}
+
+using RangeFn = void (*)(const ElementView&, long, long, const ElasticConstants&, const double*,
+                         const double*, double*, PassSums&);
+
+/// The variant of element_range for this CPU.
+template <class Law, bool with_damping>
+RangeFn range_for_cpu() {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return avx2 ? range_avx2<Law, with_damping> : range_generic<Law, with_damping>;
 }
 
 template <class Law, bool with_damping>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
                      const double* v, double* f) {
   const ElementView s(set);
+  const RangeFn range = range_for_cpu<Law, with_damping>();
   const bool parallel = omp_get_max_threads() > 1 && long(set.size()) >= kParallelMin;
   double power = 0;
   int inverted = 0;
@@ -211,7 +289,7 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
       const long groups = (end - begin + kLanes - 1) / kLanes;
       const long chunk = kLanes * ((groups + threads - 1) / threads);
       const long first = std::min(end, begin + me * chunk);
-      element_range<Law, with_damping>(s, first, std::min(end, first + chunk), c, u, v, f, mine);
+      range(s, first, std::min(end, first + chunk), c, u, v, f, mine);
 #pragma omp barrier
     }
     power += mine.power;

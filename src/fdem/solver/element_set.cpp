@@ -36,7 +36,8 @@ ElementSet make_element_set(const Mesh& mesh) {
                    [&](int32_t a, int32_t b) { return colour[a] < colour[b]; });
 
   ElementSet s;
-  for (auto* v : {&s.n0, &s.n1, &s.n2, &s.mesh_index}) v->resize(ne);
+  for (auto* v : {&s.d0, &s.d1, &s.d2}) v->resize(ne);
+  s.mesh_index.resize(ne);
   for (auto* v : {&s.g00, &s.g01, &s.g10, &s.g11, &s.area0})
     v->resize(ne);
   const int colours = ne ? colour[order.back()] + 1 : 0;
@@ -45,9 +46,9 @@ ElementSet make_element_set(const Mesh& mesh) {
   for (std::size_t k = 0; k < ne; ++k) {
     const int32_t e = order[k];
     const auto& t = mesh.triangles[e];
-    s.n0[k] = t[0];
-    s.n1[k] = t[1];
-    s.n2[k] = t[2];
+    s.d0[k] = 2 * uint32_t(t[0]);
+    s.d1[k] = 2 * uint32_t(t[1]);
+    s.d2[k] = 2 * uint32_t(t[2]);
     s.mesh_index[k] = e;
     if (k == 0 || colour[order[k - 1]] != colour[e]) s.colour_begin[colour[e]] = k;
     const double ax = mesh.x[t[1]] - mesh.x[t[0]], ay = mesh.y[t[1]] - mesh.y[t[0]];
