@@ -162,8 +162,7 @@ void Simulation::step() {
   auto clock = Clock::now();
   const double t = time();
 
-  // 1. Internal forces f^n.
-  std::fill(f_.begin(), f_.end(), 0.0);
+  // 1. Internal forces f^n (f is zero here: the previous drift cleared it).
   const bool with_energy = energy_step();
   const ElementPass pass =
       add_element_forces(law_, elements_, constants_, u_.data(), v_.data(), f_.data(), with_energy);
@@ -194,13 +193,18 @@ void Simulation::step() {
   for (StepObserver* o : observers_) o->observe(*this);
   lap(clock, phases_.output);
 
-  // 7. Drift.
+  // 7. Drift; the same pass clears f for the next step's assembly, one
+  // sweep over the dofs instead of two.
   const double dt = dt_;
   double* u = u_.data();
+  double* f = f_.data();
   const double* v = v_.data();
   const long dofs = long(u_.size());
 #pragma omp parallel for schedule(static) if (dofs >= kParallelMin)
-  for (long d = 0; d < dofs; ++d) u[d] += dt * v[d];
+  for (long d = 0; d < dofs; ++d) {
+    u[d] += dt * v[d];
+    f[d] = 0.0;
+  }
   ++step_;
   lap(clock, phases_.integration);
 }
