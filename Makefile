@@ -1,7 +1,8 @@
 # Entry points for a fresh Debian 12 machine (run as root, or with sudo).
 #   make run    install missing packages, build, run the default case
 #   make test   install missing packages, build, run every test through ctest
-#   make bench  build and run the benchmarks
+#   make bench  build and run the benchmarks, then the whole-run table
+#               (bench/whole_run.sh: ns per element-step, phases, scaling, memory)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CASE ?= cases/examples/intact_plate.toml
@@ -32,6 +33,7 @@ test: build
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
+	bench/whole_run.sh $(BUILD)/fdem
 
 clean:
 	rm -rf $(BUILD)
