@@ -290,7 +290,10 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
       const long chunk = kLanes * ((groups + threads - 1) / threads);
       const long first = std::min(end, begin + me * chunk);
       range(s, first, std::min(end, first + chunk), c, u, v, f, mine);
+      // The region's own closing barrier follows the last colour.
+      if (colour + 1 < set.colour_count()) {
 #pragma omp barrier
+      }
     }
     power += mine.power;
     inverted |= mine.inverted;
