@@ -70,7 +70,10 @@ struct Corners {
   uint32_t i0[lanes_of<T>], i1[lanes_of<T>], i2[lanes_of<T>];
 };
 
+/// A shuffle mask: for each result lane, its index into the eight lanes of
+/// the two shuffled vectors.
 using LaneIndex = int64_t __attribute__((vector_size(32)));
+/// One node's (x, y): two doubles, one 16-byte load or store.
 using Pair = double __attribute__((vector_size(16)));
 
 /// The x and y of one corner node of each lane: w[i[l]] and w[i[l] + 1].
