@@ -2,7 +2,8 @@
 #   make run    install missing packages, build, run the main job: the paper's
 #               figures, shortened (cases/paper/README.md), and their report
 #   make test   install missing packages, build, run every test through ctest
-#   make bench  build and run the benchmarks
+#   make bench  build and run the benchmarks, then the whole-run table
+#               (bench/whole_run.sh: ns per element-step, phases, scaling, memory)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 OUT ?= out/paper
@@ -41,6 +42,7 @@ test: build
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
+	bench/whole_run.sh $(BUILD)/fdem
 
 clean:
 	rm -rf $(BUILD)
