@@ -1,6 +1,7 @@
 #pragma once
 // Running the fdem program from a test, as outside tools do (SPEC 3.1).
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -39,9 +40,11 @@ inline std::string read(const fs::path& p) {
   return s.str();
 }
 
-/// An empty scratch folder path in the temporary directory (not created).
+/// An empty scratch folder path in the temporary directory (not created),
+/// unique to this test process, so that test runs of two checkouts at once
+/// never share one.
 inline fs::path scratch_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
+  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }

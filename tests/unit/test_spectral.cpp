@@ -18,6 +18,7 @@
 #include "fdem/probe/window_record.hpp"
 #include "fdem/spectral/amplitude_spectrum.hpp"
 #include "fdem/spectral/sample_window.hpp"
+#include "support/run_fdem.hpp"
 
 namespace fdem {
 namespace {
@@ -240,35 +241,17 @@ TEST(WindowRecord, KeepsTheWindowSamples) {
 // ---- end to end: fdem run --------------------------------------------------------
 
 namespace fs = std::filesystem;
-
-/// Runs `fdem <args>`; returns its exit status, with stderr in `err`.
-int fdem_run(const std::string& args, std::string& err) {
-  const std::string cmd = std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) err.append(buf, n);
-  const int w = pclose(p);
-  return WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read;
 
 // The small plate over one period of the drive (dt = 4e-9 s, a sample
 // every 10 steps: 250 samples, bins of 100 kHz), with 4 harmonics.
 TEST(SpectrumOutput, RunWritesSpectrumAndHarmonics) {
-  const fs::path out = fs::temp_directory_path() / "fdem_spectral_run";
-  fs::remove_all(out);
-  std::string err;
-  const int status = fdem_run(std::string("run ") + FDEM_TEST_DATA + "/small_plate.toml --quiet" +
-                                  " -o " + out.string() + " --set time.dt=4e-9" +
-                                  " --set time.duration=1e-5 --set analysis.harmonics=4",
-                              err);
-  ASSERT_EQ(status, 0) << err;
+  const fs::path out = test::scratch_dir("fdem_spectral_run");
+  const test::Result r = test::fdem(std::string("run ") + FDEM_TEST_DATA +
+                                    "/small_plate.toml --quiet -o " + out.string() +
+                                    " --set time.dt=4e-9 --set time.duration=1e-5" +
+                                    " --set analysis.harmonics=4");
+  ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = read(out / "spectrum.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "f,s.vy_amp,s.vx_amp");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 250 / 2 + 1);  // header, k = 0..N/2
@@ -287,13 +270,10 @@ TEST(SpectrumOutput, RunWritesSpectrumAndHarmonics) {
 
 // A cracked run adds, per monitor pair, the harmonics of a_i and s_i.
 TEST(SpectrumOutput, CrackedRunWritesMonitorHarmonics) {
-  const fs::path out = fs::temp_directory_path() / "fdem_spectral_cracked";
-  fs::remove_all(out);
-  std::string err;
-  const int status = fdem_run(std::string("run ") + FDEM_TEST_DATA + "/small_cracked.toml" +
-                                  " --quiet -o " + out.string() + " --set output.fields_every=0",
-                              err);
-  ASSERT_EQ(status, 0) << err;
+  const fs::path out = test::scratch_dir("fdem_spectral_cracked");
+  const test::Result r = test::fdem(std::string("run ") + FDEM_TEST_DATA + "/small_cracked.toml" +
+                                    " --quiet -o " + out.string() + " --set output.fields_every=0");
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto s = nlohmann::json::parse(read(out / "summary.json"));
   const int n = s["analysis"]["harmonics"].get<int>();
   EXPECT_GT(s["analysis"]["monitor_samples"].get<int>(), 2);
