@@ -12,6 +12,25 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FDEM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FDEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(FDEM_NATIVE "Compile for this CPU (-march=native)" OFF)
+option(FDEM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FDEM_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang++; implies FDEM_SANITIZE)"
+       OFF)
+
+# Sanitizers apply to every target, so that the library, the tests and the
+# fuzz targets agree on the instrumentation. A UB report aborts the test.
+if(FDEM_SANITIZE OR FDEM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FDEM_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is "
+                        "part of clang")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
@@ -43,7 +62,11 @@ set(FDEM_REPORT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/fdem_report.p
 target_compile_definitions(fdem_lib PRIVATE FDEM_REPORT_SCRIPT="${FDEM_REPORT_SCRIPT}")
 configure_file(${FDEM_REPORT_SCRIPT} ${CMAKE_CURRENT_BINARY_DIR}/fdem_report.py COPYONLY)
 
-if(FDEM_BUILD_TESTS)
+# A fuzz build holds the fuzz targets only; a test build replays their
+# corpus (tests/fuzz) among the other tests.
+if(FDEM_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(FDEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -2,21 +2,44 @@
 #   make run    install missing packages, build, run the default case
 #   make test   install missing packages, build, run every test through ctest
 #   make bench  build and run the benchmarks
+#   make test-asan  build the tests with AddressSanitizer + UBSan (build-asan/), run them
+#   make fuzz       build the libFuzzer targets with clang (build-fuzz/), run each
+#                   FUZZ_SECONDS on its corpus (docs/testing.md)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CASE ?= cases/examples/intact_plate.toml
 DEB_PACKAGES = build-essential cmake libgmsh-dev libtomlplusplus-dev libcli11-dev \
   nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib
+# libFuzzer and the sanitizer runtimes come with clang; -fopenmp needs libomp.
+FUZZ_PACKAGES = clang libclang-rt-14-dev libomp-14-dev
 
-.PHONY: deps build run test bench clean
+ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+# Each target, with its dictionary tests/fuzz/<dict>.dict: target:dict.
+FUZZ_TARGETS = case_reader:case_file set_override:case_file msh_import:msh
+# Leaks are errors; the suppressions name third-party frames only.
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/asan/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_NUM_THREADS=1
 
-deps:
-	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+.PHONY: deps deps-fuzz build run test test-asan fuzz-build fuzz fuzz-merge bench clean
+
+# Installs those of the Debian packages $(1) that are missing.
+define install_missing
+	@missing=$$(for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages:$$missing"; \
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
 	fi
+endef
+
+deps:
+	$(call install_missing,$(DEB_PACKAGES))
+
+deps-fuzz: deps
+	$(call install_missing,$(FUZZ_PACKAGES))
 
 build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -30,8 +53,43 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+test-asan: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDEM_SANITIZE=ON \
+	  -DFDEM_BUILD_BENCH=OFF
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
+
+fuzz-build: deps-fuzz
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DFDEM_FUZZ=ON -DFDEM_BUILD_TESTS=OFF -DFDEM_BUILD_BENCH=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+# New inputs go to $(FUZZ_BUILD)/corpus/<target>; findings (crash-*, leak-*,
+# timeout-*) to $(FUZZ_BUILD)/findings/<target>. One process per target.
+fuzz: fuzz-build
+	@set -e; for pair in $(FUZZ_TARGETS); do \
+	  t=$${pair%%:*}; \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/findings/$$t; \
+	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  $(SANITIZER_ENV) $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) \
+	    -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/findings/$$t/ -dict=tests/fuzz/$${pair#*:}.dict \
+	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t; \
+	done
+
+# Folds what `make fuzz` found into tests/fuzz/corpus, keeping the smallest
+# set of inputs that covers the same code (libFuzzer -merge=1).
+fuzz-merge: fuzz-build
+	@set -e; for pair in $(FUZZ_TARGETS); do \
+	  t=$${pair%%:*}; \
+	  rm -rf $(FUZZ_BUILD)/merged/$$t && mkdir -p $(FUZZ_BUILD)/merged/$$t $(FUZZ_BUILD)/corpus/$$t; \
+	  $(SANITIZER_ENV) $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -merge=1 -max_len=8192 \
+	    $(FUZZ_BUILD)/merged/$$t tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t; \
+	  rm -rf tests/fuzz/corpus/$$t && mv $(FUZZ_BUILD)/merged/$$t tests/fuzz/corpus/$$t; \
+	done
+
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

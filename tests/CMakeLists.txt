@@ -18,3 +18,5 @@ foreach(suite unit physics)
                          PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endforeach()
+
+add_subdirectory(fuzz)

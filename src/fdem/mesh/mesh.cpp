@@ -73,7 +73,10 @@ void check_and_orient(Mesh& mesh, const std::string& source) {
       if (e < 0 || static_cast<std::size_t>(e) >= mesh.triangles.size())
         throw InputError(source + ": region '" + name + "' references element index " +
                          std::to_string(e) + ", out of range");
-  for (const auto& [name, boundary] : mesh.boundaries) {
+  for (const auto& entry : mesh.boundaries) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one.
+    const std::string& name = entry.first;
+    const Boundary& boundary = entry.second;
     auto check = [&](int32_t a) {
       if (a < 0 || static_cast<std::size_t>(a) >= n || !used[a])
         throw InputError(source + ": boundary '" + name + "' has node index " + std::to_string(a) +
