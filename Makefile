@@ -65,17 +65,23 @@ fuzz-build: deps-fuzz
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 
 # New inputs go to $(FUZZ_BUILD)/corpus/<target>; findings (crash-*, leak-*,
-# timeout-*) to $(FUZZ_BUILD)/findings/<target>. One process per target.
+# timeout-*, oom-*) to $(FUZZ_BUILD)/findings/<target>. One worker per target
+# (-fork=1), which goes on past a finding so that a crash inside Gmsh does not
+# end the run; the target fails at the end if anything was found.
 fuzz: fuzz-build
 	@set -e; for pair in $(FUZZ_TARGETS); do \
 	  t=$${pair%%:*}; \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/findings/$$t; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
 	  $(SANITIZER_ENV) $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) \
+	    -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
 	    -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_BUILD)/findings/$$t/ -dict=tests/fuzz/$${pair#*:}.dict \
 	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t; \
-	done
+	done; \
+	found=$$(find $(FUZZ_BUILD)/findings -type f); \
+	if [ -n "$$found" ]; then echo "fuzz findings (replay each with its target):"; echo "$$found"; exit 1; fi; \
+	echo "fuzz: no findings"
 
 # Folds what `make fuzz` found into tests/fuzz/corpus, keeping the smallest
 # set of inputs that covers the same code (libFuzzer -merge=1).
