@@ -18,7 +18,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 # Each target, with its dictionary tests/fuzz/<dict>.dict: target:dict.
 FUZZ_TARGETS = case_reader:case_file set_override:case_file msh_import:msh
-# Leaks are errors; the suppressions name third-party frames only.
+# Leaks are errors; the suppressions name third-party code only (Gmsh).
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/asan/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_NUM_THREADS=1
