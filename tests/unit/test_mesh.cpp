@@ -265,6 +265,19 @@ TEST(ImportMsh, GarbageFileNamesIt) {
   expect_input_error([&] { import_msh(f.path); }, "cannot read '" + f.path + "'");
 }
 
+// Files that crash Gmsh 4.8's own reader (found by fuzzing, docs/testing.md)
+// are refused as bad input naming the file: the reader first runs in a
+// child process, which takes the crash.
+TEST(ImportMsh, FilesThatCrashGmshAreRefused) {
+  const std::string crashes = std::string(FDEM_TEST_DATA) + "/../fuzz/gmsh_crashes/";
+  for (const char* name : {"msh2_more_nodes_than_declared.msh", "msh4_physical_names_segv.msh",
+                           "msh4_heap_corruption.msh", "msh4_finalize_segv.msh"}) {
+    const std::string path = crashes + name;
+    ASSERT_TRUE(std::ifstream(path)) << path;
+    expect_input_error([&] { import_msh(path); }, "cannot read '" + path + "'");
+  }
+}
+
 TEST(ImportMsh, RejectsQuadrangles) {
   expect_input_error([] { import_msh(data_dir + "/quad.msh"); }, "element 1 is a Quadrilateral");
 }

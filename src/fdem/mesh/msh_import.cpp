@@ -1,7 +1,10 @@
 /// \file import_msh: a Gmsh .msh file read through the Gmsh API.
 #include <gmsh.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,11 +15,44 @@
 
 namespace fdem {
 
+namespace {
+
+/// Reads the file through Gmsh, as import_msh does, in a child process, and
+/// returns an empty string when that child survived (whether or not Gmsh
+/// accepted the file), else what killed it. Gmsh 4.8's MSH readers crash
+/// on some malformed files (tests/fuzz/gmsh_crashes, docs/testing.md); the
+/// child takes the crash so that fdem can refuse the file with exit 2. The
+/// child uses no OpenMP and leaves by _exit, so it neither joins the
+/// parent's threads nor flushes the parent's buffers.
+std::string crash_of_gmsh_reader(const std::string& path) {
+  const pid_t child = fork();
+  if (child < 0) return "";  // no process to spare: read in-process, as before
+  if (child == 0) {
+    try {
+      GmshSession session;
+      gmsh::open(path);
+      read_gmsh_model(path);
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) return "";
+  if (!WIFSIGNALED(status)) return "";
+  return "Gmsh's reader crashed on it (" + std::string(strsignal(WTERMSIG(status))) +
+         "): the file is malformed";
+}
+
+}  // namespace
+
 Mesh import_msh(const std::string& path) {
   const std::string context = "geometry.mesh: cannot read '" + path + "': ";
   // Gmsh only logs a missing file, so check that it can be read first.
   if (std::filesystem::is_directory(path)) throw InputError(context + "it is a directory");
   if (!std::ifstream(path)) throw InputError(context + std::strerror(errno));
+  if (const std::string crash = crash_of_gmsh_reader(path); !crash.empty())
+    throw InputError(context + crash);
 
   Mesh mesh;
   try {
