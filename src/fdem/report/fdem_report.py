@@ -492,13 +492,15 @@ def collection_report(folder, parts):
         path = os.path.join(folder, name)
         if kind(path) == "sweep":
             sweep_report(path)
-            image = "figures/spectra.png"
+            images = ["figures/spectra.png", "figures/fields.png"]
         else:
             run_report(path)
-            image = "figures/spectrum.png"
+            images = ["figures/spectrum.png"]
         body += f"<h2><a href='{html.escape(name)}/index.html'>{html.escape(name)}</a></h2>\n"
-        if os.path.exists(os.path.join(path, image)):
-            body += f"<a href='{html.escape(name)}/index.html'><img src='{html.escape(name)}/{image}' alt='{html.escape(name)}'></a>\n"
+        for image in images:
+            if os.path.exists(os.path.join(path, image)):
+                src = html.escape(f"{name}/{image}")
+                body += f"<a href='{html.escape(name)}/index.html'><img src='{src}' alt='{src}'></a>\n"
     write_html(folder, f"fdem: {os.path.basename(os.path.abspath(folder))}", body)
 
 
