@@ -68,22 +68,35 @@ TEST(Report, SpectrumWithoutSpectrumCsv) {
   EXPECT_FALSE(fs::exists(out / "figures" / "fields.png"));
 }
 
+// A sweep gets all spectra, the table and (two points with snapshots) the
+// Fig. 5 rows; a folder of sweeps (what make run writes) gets a page
+// linking each.
 TEST(Report, SweepFolderGetsAllSpectraAndTheTable) {
   if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
   const fs::path dir = scratch("sweep");
   fs::create_directories(dir);
   std::ofstream(dir / "sweep.toml")
       << "base = \"" << fs::absolute(kSmall).string() << "\"\n"
-      << "set = [\"time.duration=2e-5\"]\n[grid]\n\"excitation.0.strain\" = [1e-6, 1e-5]\n";
-  Result r = fdem("sweep " + (dir / "sweep.toml").string() + " -o " + (dir / "out").string());
+      << "set = [\"time.duration=2e-5\", \"output.fields_every=1000\"]\n"
+      << "[grid]\n\"excitation.0.strain\" = [1e-6, 1e-5]\n";
+  const fs::path out = dir / "all" / "out";
+  Result r = fdem("sweep " + (dir / "sweep.toml").string() + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  r = fdem("report " + (dir / "out").string());
+  r = fdem("report " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_GT(fs::file_size(dir / "out" / "figures" / "spectra.png"), 10000u);
-  const std::string index = read(dir / "out" / "index.html");
+  EXPECT_GT(fs::file_size(out / "figures" / "spectra.png"), 10000u);
+  EXPECT_GT(fs::file_size(out / "figures" / "fields.png"), 10000u);
+  const std::string index = read(out / "index.html");
   EXPECT_NE(index.find("figures/spectra.png"), std::string::npos);
+  EXPECT_NE(index.find("figures/fields.png"), std::string::npos);
   EXPECT_NE(index.find("p001_strain=1e-05/index.html"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir / "out" / "p001_strain=1e-05" / "figures" / "spectrum.png"));
+  EXPECT_TRUE(fs::exists(out / "p001_strain=1e-05" / "figures" / "spectrum.png"));
+
+  r = fdem("report " + (dir / "all").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string top = read(dir / "all" / "index.html");
+  EXPECT_NE(top.find("out/index.html"), std::string::npos);
+  EXPECT_NE(top.find("out/figures/fields.png"), std::string::npos);
 }
 
 TEST(Report, NotAnOutputFolderExitsTwo) {
