@@ -18,10 +18,11 @@ namespace fdem {
 namespace {
 
 /// Reads the file through Gmsh, as import_msh does, in a child process, and
-/// returns an empty string when that child survived (whether or not Gmsh
-/// accepted the file), else what killed it. Gmsh 4.8's MSH readers crash
-/// on some malformed files (tests/fuzz/gmsh_crashes, docs/testing.md); the
-/// child takes the crash so that fdem can refuse the file with exit 2. The
+/// returns an empty string when that child finished (whether or not Gmsh
+/// accepted the file: the child exits 0 either way), else what ended it.
+/// Gmsh 4.8's MSH readers crash on some malformed files
+/// (tests/fuzz/gmsh_crashes, docs/testing.md); the child takes the crash so
+/// that fdem can refuse the file with exit 2. The
 /// child uses no OpenMP and leaves by _exit, so it neither joins the
 /// parent's threads nor flushes the parent's buffers.
 std::string crash_of_gmsh_reader(const std::string& path) {
@@ -39,9 +40,13 @@ std::string crash_of_gmsh_reader(const std::string& path) {
   int status = 0;
   while (waitpid(child, &status, 0) < 0)
     if (errno != EINTR) return "";
-  if (!WIFSIGNALED(status)) return "";
-  return "Gmsh's reader crashed on it (" + std::string(strsignal(WTERMSIG(status))) +
-         "): the file is malformed";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  // A signal, or (under a sanitizer, which catches the signal and exits)
+  // any other exit status: the child read no further than the crash.
+  const std::string how = WIFSIGNALED(status)
+                              ? std::string(strsignal(WTERMSIG(status)))
+                              : "exit status " + std::to_string(WEXITSTATUS(status));
+  return "Gmsh's reader crashed on it (" + how + "): the file is malformed";
 }
 
 }  // namespace
