@@ -38,7 +38,7 @@ def harmonics(s):
     return s["sensors"]["sensor"]["vy"]["harmonics"]
 
 
-def drive(s, point_row):
+def drive(point_row):
     """A_v = 2 pi f A_d [m/s] (paper eq. 8)."""
     return 2 * math.pi * 1e5 * float(point_row["excitation.0.displacement_amplitude"])
 
@@ -67,7 +67,7 @@ def fig04(out):
         ad = row["excitation.0.displacement_amplitude"]
         crack = s.get("cracks", {}).get("crack")
         label = "intact" if crack is None else f"a = {float(row['geometry.cracks.0.aperture']) * 1e3:g} mm"
-        cells[(label, ad)] = (h[1] / h[0], crack["contact"] if crack else "-", h[0], drive(s, row))
+        cells[(label, ad)] = (h[1] / h[0], crack["contact"] if crack else "-", h[0], drive(row))
         if crack is None:
             intact[ad] = h[0]
     drives = sorted({ad for _, ad in cells}, key=float)
