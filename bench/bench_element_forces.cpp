@@ -41,7 +41,7 @@ void BM_ElementForces(benchmark::State& state) {
   const fdem::ElasticConstants c = fdem::elastic_constants(spec);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> d(-1e-9, 1e-9);
-  std::vector<double> u(2 * m.node_count()), v(u.size()), f(u.size());
+  std::vector<double> u(2 * m.node_count()), v(u.size()), f(s.force_size());
   for (double& x : u) x = d(rng);
   for (double& x : v) x = 1e3 * d(rng);
   const auto law = state.range(0) ? fdem::LawKind::linear : fdem::LawKind::munjiza;

@@ -65,8 +65,9 @@ std::array<double, 3> munjiza_reference(const ElasticConstants& c, const double 
 std::vector<double> forces(LawKind law, const Mesh& m, const ElasticConstants& c,
                            const std::vector<double>& u) {
   const ElementSet s = make_element_set(m);
-  std::vector<double> v(u.size(), 0.0), f(u.size(), 0.0);
+  std::vector<double> v(u.size(), 0.0), f(s.force_size(), 0.0);
   add_element_forces(law, s, c, u.data(), v.data(), f.data(), false);
+  f.resize(u.size());
   return f;
 }
 
@@ -198,7 +199,7 @@ TEST(EnergyConsistency, MunjizaForcesAreMinusEnergyGradient) {
   std::uniform_real_distribution<double> noise(-2e-6, 2e-6);
   for (double& x : u) x += noise(rng);  // break uniformity: non-zero nodal forces
   const ElementSet s = make_element_set(m);
-  std::vector<double> v(u.size(), 0.0), f(u.size(), 0.0), scratch(u.size());
+  std::vector<double> v(u.size(), 0.0), f(s.force_size(), 0.0), scratch(s.force_size());
   add_element_forces(LawKind::munjiza, s, c, u.data(), v.data(), f.data(), false);
   auto energy = [&](std::vector<double>& w) {
     std::fill(scratch.begin(), scratch.end(), 0.0);
@@ -215,16 +216,70 @@ TEST(EnergyConsistency, MunjizaForcesAreMinusEnergyGradient) {
   }
 }
 
-TEST(ElementSet, ColoursShareNoNode) {
+// Parts write to disjoint places: a node of one part only takes its own dof,
+// every halo node one slot per part, in part order, and no slot is used by two
+// parts.
+TEST(ElementSet, PartsNeverWriteToTheSamePlace) {
   const Mesh m = irregular_square();
-  const ElementSet s = make_element_set(m);
+  const ElementSet s = make_element_set(m, 4);
   ASSERT_EQ(s.size(), m.element_count());
-  for (std::size_t c = 0; c < s.colour_count(); ++c) {
-    std::vector<int> seen(m.node_count(), 0);
-    for (std::size_t k = s.colour_begin[c]; k < s.colour_begin[c + 1]; ++k)
-      for (uint32_t d : {s.d0[k], s.d1[k], s.d2[k]}) ASSERT_EQ(seen[d / 2]++, 0);
+  ASSERT_EQ(s.part_count(), 4u);
+  std::vector<int> writer(s.force_size(), -1);  // the part that writes each value
+  for (std::size_t p = 0; p < s.part_count(); ++p)
+    for (std::size_t k = s.part_begin[p]; k < s.part_begin[p + 1]; ++k)
+      for (int a = 0; a < 3; ++a) {
+        const uint32_t d = (a == 0 ? s.d0 : a == 1 ? s.d1 : s.d2)[k];
+        const uint32_t w = (a == 0 ? s.s0 : a == 1 ? s.s1 : s.s2)[k];
+        ASSERT_EQ(d % 2, 0u);
+        ASSERT_TRUE(w == d || w >= s.dofs) << "a shared node's force goes to a slot";
+        ASSERT_TRUE(writer[w] == -1 || writer[w] == int(p)) << "value " << w;
+        writer[w] = int(p);
+      }
+  // Every slot of a halo node is written, by increasing parts.
+  EXPECT_FALSE(s.halo_dof.empty());
+  for (std::size_t h = 0; h < s.halo_dof.size(); ++h) {
+    ASSERT_EQ(writer[s.halo_dof[h]], -1) << "no part writes a halo node's dof itself";
+    ASSERT_GE(s.halo_slot_begin[h + 1] - s.halo_slot_begin[h], 2u);
+    for (uint32_t slot = s.halo_slot_begin[h]; slot + 1 < s.halo_slot_begin[h + 1]; ++slot)
+      ASSERT_LT(writer[s.dofs + 2 * slot], writer[s.dofs + 2 * (slot + 1)]);
   }
-  EXPECT_LE(s.colour_count(), 12u);
+}
+
+// Splitting the elements into parts only regroups the sums at the halo
+// nodes: forces agree with one part to round-off (a few ulp of the largest
+// element force), and the slots come back zero, so a second pass gives the
+// same forces bit for bit.
+TEST(ElementSet, PartsGiveTheSameForcesAsOnePart) {
+  const Mesh m = irregular_square();
+  const ElasticConstants c = steel_like();
+  const double g[4] = {0.03, 0.01, 0.02, -0.02};
+  std::vector<double> u = uniform_gradient(m, g);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> noise(-2e-6, 2e-6);
+  for (double& x : u) x += noise(rng);
+  const std::vector<double> v(u.size(), 1e-3);
+  const ElementSet one = make_element_set(m, 1), four = make_element_set(m, 4);
+  ASSERT_EQ(one.force_size(), u.size());
+  std::vector<double> f1(one.force_size(), 0.0), f4(four.force_size(), 0.0);
+  add_element_forces(LawKind::munjiza, one, c, u.data(), v.data(), f1.data(), false);
+  add_element_forces(LawKind::munjiza, four, c, u.data(), v.data(), f4.data(), false);
+  double scale = 0;
+  for (double x : f1) scale = std::max(scale, std::abs(x));
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t d = 0; d < u.size(); ++d) ASSERT_NEAR(f4[d], f1[d], 1e-14 * scale) << d;
+  for (std::size_t d = u.size(); d < f4.size(); ++d) ASSERT_EQ(f4[d], 0.0) << "slot " << d;
+  const std::vector<double> once(f4.begin(), f4.begin() + long(u.size()));
+  std::fill(f4.begin(), f4.begin() + long(u.size()), 0.0);
+  add_element_forces(LawKind::munjiza, four, c, u.data(), v.data(), f4.data(), false);
+  for (std::size_t d = 0; d < u.size(); ++d) ASSERT_EQ(f4[d], once[d]) << d;
+}
+
+TEST(ElementSet, PartCountDependsOnTheMeshOnly) {
+  EXPECT_EQ(part_count_for(100), 1u);
+  EXPECT_EQ(part_count_for(4095), 1u);
+  EXPECT_EQ(part_count_for(4096), 2u);
+  EXPECT_EQ(part_count_for(12928), 4u);  // the paper's plate
+  EXPECT_EQ(part_count_for(1000000), 64u);
 }
 
 }  // namespace

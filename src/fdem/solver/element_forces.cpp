@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
+#include "fdem/core/error.hpp"
 #include "fdem/material/element_laws.hpp"
 
 namespace fdem {
@@ -20,14 +22,14 @@ namespace {
 /// region's start-up and barriers cost more than the work.
 constexpr long kParallelMin = 4096;
 
-/// Four doubles, one element per lane (GCC vector extension: compiles to
-/// AVX where enabled, to pairs of SSE2 operations otherwise). The laws are
-/// written once, for double and for this type alike.
+/// Four or eight doubles, one element per lane (GCC vector extension:
+/// compiles to AVX or AVX-512 where enabled, to pairs of SSE2 operations
+/// otherwise). The laws are written once, for double and for these types
+/// alike.
 using Lanes = double __attribute__((vector_size(32)));
-constexpr long kLanes = 4;
-
+using Lanes8 = double __attribute__((vector_size(64)));
 template <class T>
-constexpr long lanes_of = std::is_same_v<T, double> ? 1 : kLanes;
+constexpr long lanes_of = long(sizeof(T) / sizeof(double));
 
 template <class T>
 inline double get_lane(const T& x, long l) {
@@ -53,6 +55,9 @@ struct ElementView {
   const uint32_t* __restrict d0;
   const uint32_t* __restrict d1;
   const uint32_t* __restrict d2;
+  const uint32_t* __restrict s0;
+  const uint32_t* __restrict s1;
+  const uint32_t* __restrict s2;
   const double* __restrict g00;
   const double* __restrict g01;
   const double* __restrict g10;
@@ -60,36 +65,63 @@ struct ElementView {
   const double* __restrict area0;
 
   explicit ElementView(const ElementSet& s)
-      : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), g00(s.g00.data()),
+      : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), s0(s.s0.data()), s1(s.s1.data()),
+        s2(s.s2.data()), g00(s.g00.data()),
         g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
 };
 
-/// Node dof indices of elements k .. k + lanes - 1.
+/// Dof indices of the corners of elements k .. k + lanes - 1: where to
+/// gather from (d) or scatter to (s).
 template <class T>
 struct Corners {
   uint32_t i0[lanes_of<T>], i1[lanes_of<T>], i2[lanes_of<T>];
 };
 
-/// A shuffle mask: for each result lane, its index into the eight lanes of
-/// the two shuffled vectors.
+/// Shuffle masks: for each result lane, its index into the lanes of the
+/// two shuffled vectors.
 using LaneIndex = int64_t __attribute__((vector_size(32)));
+using LaneIndex8 = int64_t __attribute__((vector_size(64)));
 /// One node's (x, y): two doubles, one 16-byte load or store.
 using Pair = double __attribute__((vector_size(16)));
 
+/// Even lanes of a and b interleaved (x0, x1, x2, ...) and the odd ones.
+template <class T>
+inline void unpack(const T& a, const T& b, T& even, T& odd) {
+  if constexpr (lanes_of<T> == 4) {
+    even = __builtin_shuffle(a, b, LaneIndex{0, 4, 2, 6});
+    odd = __builtin_shuffle(a, b, LaneIndex{1, 5, 3, 7});
+  } else {
+    even = __builtin_shuffle(a, b, LaneIndex8{0, 8, 2, 10, 4, 12, 6, 14});
+    odd = __builtin_shuffle(a, b, LaneIndex8{1, 9, 3, 11, 5, 13, 7, 15});
+  }
+}
+
+/// The pairs w[i[l]], w[i[l] + 1] of lanes l = first, first + 2, ... side by
+/// side: (x_first, y_first, x_first+2, y_first+2, ...).
+template <class T>
+inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
+  const Pair p0 = load<Pair>(w + i[first]), p1 = load<Pair>(w + i[first + 2]);
+  const auto q = __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
+  if constexpr (lanes_of<T> == 4) {
+    return q;
+  } else {
+    const Pair p2 = load<Pair>(w + i[first + 4]), p3 = load<Pair>(w + i[first + 6]);
+    const auto r = __builtin_shufflevector(p2, p3, 0, 1, 2, 3);
+    return __builtin_shufflevector(q, r, 0, 1, 2, 3, 4, 5, 6, 7);
+  }
+}
+
 /// The x and y of one corner node of each lane: w[i[l]] and w[i[l] + 1].
-/// For the lanes, each node's (x, y) pair is one 16-byte load; the pairs of
-/// lanes (0, 2) and (1, 3) fill two vectors, and one unpack of each half
-/// gives (x0, x1, x2, x3) and (y0, y1, y2, y3).
+/// Each node's (x, y) pair is one 16-byte load; the even lanes' pairs fill
+/// one vector and the odd lanes' another, and one unpack gives
+/// (x0, x1, ...) and (y0, y1, ...).
 template <class T>
 inline void gather_xy(const double* __restrict w, const uint32_t* i, T& x, T& y) {
   if constexpr (std::is_same_v<T, double>) {
     x = w[i[0]];
     y = w[i[0] + 1];
   } else {
-    const T a = __builtin_shufflevector(load<Pair>(w + i[0]), load<Pair>(w + i[2]), 0, 1, 2, 3);
-    const T b = __builtin_shufflevector(load<Pair>(w + i[1]), load<Pair>(w + i[3]), 0, 1, 2, 3);
-    x = __builtin_shuffle(a, b, LaneIndex{0, 4, 2, 6});
-    y = __builtin_shuffle(a, b, LaneIndex{1, 5, 3, 7});
+    unpack(pairs<T>(w, i, 0), pairs<T>(w, i, 1), x, y);
   }
 }
 
@@ -99,20 +131,30 @@ inline void add_pair(double* __restrict w, Pair p) {
   std::memcpy(w, &p, sizeof p);
 }
 
-/// w[i[l]] += x[l], w[i[l] + 1] += y[l] for each lane, lane by lane; the
-/// inverse unpack of gather_xy gives each lane's (x, y) as one pair.
+/// Lanes 2 j and 2 j + 1 of v as a pair.
+template <class T>
+inline Pair pair_of(const T& v, int j) {
+  Pair p;
+  std::memcpy(&p, reinterpret_cast<const double*>(&v) + 2 * j, sizeof p);
+  return p;
+}
+
+/// w[i[l]] += x[l], w[i[l] + 1] += y[l] for each lane, lane by lane in lane
+/// order (lanes may share a node: each add reads the previous one's
+/// store); the inverse unpack of gather_xy gives each lane's (x, y) as one
+/// pair.
 template <class T>
 inline void scatter_add_xy(double* __restrict w, const uint32_t* i, const T& x, const T& y) {
   if constexpr (std::is_same_v<T, double>) {
     w[i[0]] += x;
     w[i[0] + 1] += y;
   } else {
-    const T a = __builtin_shuffle(x, y, LaneIndex{0, 4, 2, 6});  // x0 y0 x2 y2
-    const T b = __builtin_shuffle(x, y, LaneIndex{1, 5, 3, 7});  // x1 y1 x3 y3
-    add_pair(w + i[0], __builtin_shufflevector(a, a, 0, 1));
-    add_pair(w + i[1], __builtin_shufflevector(b, b, 0, 1));
-    add_pair(w + i[2], __builtin_shufflevector(a, a, 2, 3));
-    add_pair(w + i[3], __builtin_shufflevector(b, b, 2, 3));
+    T a, b;  // x0 y0 x2 y2 ..., x1 y1 x3 y3 ...
+    unpack(x, y, a, b);
+    for (int l = 0; l < lanes_of<T>; l += 2) {
+      add_pair(w + i[l], pair_of(a, l / 2));
+      add_pair(w + i[l + 1], pair_of(b, l / 2));
+    }
   }
 }
 
@@ -147,14 +189,21 @@ inline KinematicsOf<T> kinematics(const ElementView& s, long k, const Corners<T>
 }
 
 template <class T>
-inline Corners<T> corners(const ElementView& s, long k) {
+inline Corners<T> corners(const uint32_t* __restrict i0, const uint32_t* __restrict i1,
+                          const uint32_t* __restrict i2, long k) {
   Corners<T> c;
   for (long l = 0; l < lanes_of<T>; ++l) {
-    c.i0[l] = s.d0[k + l];
-    c.i1[l] = s.d1[k + l];
-    c.i2[l] = s.d2[k + l];
+    c.i0[l] = i0[k + l];
+    c.i1[l] = i1[k + l];
+    c.i2[l] = i2[k + l];
   }
   return c;
+}
+
+/// Where elements k.. gather u and v from.
+template <class T>
+inline Corners<T> gather_corners(const ElementView& s, long k) {
+  return corners<T>(s.d0, s.d1, s.d2, k);
 }
 
 /// Sums that a pass over elements reports.
@@ -182,8 +231,7 @@ template <class Law, bool with_damping, class T>
 inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
                            const double* __restrict u, const double* __restrict v,
                            double* __restrict f, LaneSums<T>& sums) {
-  const Corners<T> at = corners<T>(s, k);
-  const KinematicsOf<T> kin = kinematics<with_damping>(s, k, at, u, v);
+  const KinematicsOf<T> kin = kinematics<with_damping>(s, k, gather_corners<T>(s, k), u, v);
   const T j = Law::jacobian(kin);
   const StressOf<T> t = Law::template stress<with_damping>(kin, c);
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
@@ -212,7 +260,9 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
     // Viscous power of the eta D stress over the element's current area.
     power = (Law::current_normals ? area * j : area) * c.eta * t.dd;
   }
-  // No two elements of a colour share a node, so the lanes' adds commute.
+  // Lane by lane: lanes may share a node, and each node then receives its
+  // adds in element order.
+  const Corners<T> at = corners<T>(s.s0, s.s1, s.s2, k);
   scatter_add_xy(f, at.i0, -(f1x + f2x), -(f1y + f2y));
   scatter_add_xy(f, at.i1, f1x, f1y);
   scatter_add_xy(f, at.i2, f2x, f2y);
@@ -220,35 +270,35 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
   if constexpr (with_damping) sums.power += power;
 }
 
-/// Elements [begin, end) of one colour: groups of four in SIMD lanes, the
-/// rest one by one. Which elements share a group depends only on `begin`,
-/// which the caller keeps a multiple of four from the colour's start, so
-/// the arithmetic is the same for any thread count.
-template <class Law, bool with_damping>
+/// Elements [begin, end) of one part: groups in SIMD lanes, the rest one by
+/// one. Which elements share a group depends only on the part, not on the
+/// thread that runs it, so the arithmetic is the same for any thread count.
+template <class Law, bool with_damping, class T>
 inline void element_range(const ElementView& s, long begin, long end, const ElasticConstants& c,
                           const double* __restrict u, const double* __restrict v,
                           double* __restrict f, PassSums& sums) {
-  LaneSums<Lanes> lanes;
+  LaneSums<T> lanes;
   LaneSums<double> rest;
   long k = begin;
-  for (; k + kLanes <= end; k += kLanes)
-    element_forces<Law, with_damping, Lanes>(s, k, c, u, v, f, lanes);
+  for (; k + lanes_of<T> <= end; k += lanes_of<T>)
+    element_forces<Law, with_damping, T>(s, k, c, u, v, f, lanes);
   for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, f, rest);
   lanes.add_to(sums);
   rest.add_to(sums);
 }
 
-/// element_range compiled twice, with everything it calls inlined
-/// (`flatten`): for the baseline x86-64 target, and for AVX2 with FMA,
-/// where the four lanes are one ymm register and a * b + c contracts to
-/// one rounding. The choice is made once per process from the CPU, so a
-/// run is bit-identical for any thread count; two CPUs, one with AVX2 and
-/// one without, differ in the last bits.
+/// element_range compiled three times, with everything it calls inlined
+/// (`flatten`): for the baseline x86-64 target (four lanes as SSE2 pairs),
+/// for AVX2 with FMA (four lanes in one ymm register) and for AVX-512 (eight
+/// lanes in one zmm register, and 32 registers, so nothing spills); with
+/// FMA, a * b + c contracts to one rounding. The variant is chosen once per
+/// process (simd_variant()), so a run is bit-identical for any thread
+/// count; runs with different variants differ in the last bits.
 template <class Law, bool with_damping>
 __attribute__((flatten)) void range_generic(const ElementView& s, long begin, long end,
                                             const ElasticConstants& c, const double* u,
                                             const double* v, double* f, PassSums& sums) {
-  element_range<Law, with_damping>(s, begin, end, c, u, v, f, sums);
+  element_range<Law, with_damping, Lanes>(s, begin, end, c, u, v, f, sums);
 }
 
 template <class Law, bool with_damping>
@@ -256,17 +306,42 @@ __attribute__((flatten, target("avx2,fma"))) void range_avx2(const ElementView& 
                                                              long end, const ElasticConstants& c,
                                                              const double* u, const double* v,
                                                              double* f, PassSums& sums) {
-  element_range<Law, with_damping>(s, begin, end, c, u, v, f, sums);
+  element_range<Law, with_damping, Lanes>(s, begin, end, c, u, v, f, sums);
+}
+
+template <class Law, bool with_damping>
+__attribute__((flatten, target("avx512f,avx512vl,avx512dq,fma"))) void range_avx512(
+    const ElementView& s, long begin, long end, const ElasticConstants& c, const double* u,
+    const double* v, double* f, PassSums& sums) {
+  element_range<Law, with_damping, Lanes8>(s, begin, end, c, u, v, f, sums);
 }
 
 using RangeFn = void (*)(const ElementView&, long, long, const ElasticConstants&, const double*,
                          const double*, double*, PassSums&);
 
-/// The variant of element_range for this CPU.
+/// The variant that simd_variant() names.
 template <class Law, bool with_damping>
 RangeFn range_for_cpu() {
-  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return avx2 ? range_avx2<Law, with_damping> : range_generic<Law, with_damping>;
+  static const std::string variant = simd_variant();
+  return variant == "avx512" ? range_avx512<Law, with_damping>
+         : variant == "avx2" ? range_avx2<Law, with_damping>
+                             : range_generic<Law, with_damping>;
+}
+
+/// Adds each halo node's slots, in part order, to its nodal force, and
+/// clears them for the next pass.
+void sum_halo_slots(const ElementSet& set, double* f) {
+  for (std::size_t h = 0; h < set.halo_dof.size(); ++h) {
+    double x = 0, y = 0;
+    for (uint32_t slot = set.halo_slot_begin[h]; slot < set.halo_slot_begin[h + 1]; ++slot) {
+      double* w = f + set.dofs + 2 * std::size_t(slot);
+      x += w[0];
+      y += w[1];
+      w[0] = w[1] = 0.0;
+    }
+    f[set.halo_dof[h]] += x;
+    f[set.halo_dof[h] + 1] += y;
+  }
 }
 
 template <class Law, bool with_damping>
@@ -274,34 +349,27 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
                      const double* v, double* f) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, with_damping>();
-  const bool parallel = omp_get_max_threads() > 1 && long(set.size()) >= kParallelMin;
-  double power = 0;
-  int inverted = 0;
-  // One parallel region for the whole pass and a barrier between colours:
-  // cheaper than a region per colour.
-#pragma omp parallel if (parallel) reduction(+ : power) reduction(| : inverted)
+  const long parts = long(set.part_count());
+  // Each part's sums, added in part order below: the total, too, does not
+  // depend on the thread count.
+  PassSums part_sums[kMaxParts];
+  const bool parallel = omp_get_max_threads() > 1 && parts > 1 && long(set.size()) >= kParallelMin;
+  // Parts never write to the same place, so the threads run their parts
+  // without waiting for each other; the region's closing barrier is the
+  // only synchronisation.
+#pragma omp parallel if (parallel)
   {
     const long threads = omp_get_num_threads(), me = omp_get_thread_num();
-    PassSums mine;
-    for (std::size_t colour = 0; colour < set.colour_count(); ++colour) {
-      const long begin = long(set.colour_begin[colour]);
-      const long end = long(set.colour_begin[colour + 1]);
-      // Static split of the colour in multiples of four elements: no two
-      // elements of a colour share a node, so the threads never meet, and
-      // the groups of four start at the same elements for any thread count.
-      const long groups = (end - begin + kLanes - 1) / kLanes;
-      const long chunk = kLanes * ((groups + threads - 1) / threads);
-      const long first = std::min(end, begin + me * chunk);
-      range(s, first, std::min(end, first + chunk), c, u, v, f, mine);
-      // The region's own closing barrier follows the last colour.
-      if (colour + 1 < set.colour_count()) {
-#pragma omp barrier
-      }
-    }
-    power += mine.power;
-    inverted |= mine.inverted;
+    for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p)
+      range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, f, part_sums[p]);
   }
-  return {0.0, power, inverted != 0};
+  sum_halo_slots(set, f);
+  ElementPass pass;
+  for (long p = 0; p < parts; ++p) {
+    pass.damping_power += part_sums[p].power;
+    pass.inverted |= part_sums[p].inverted != 0;
+  }
+  return pass;
 }
 
 /// Sum of A0 W over the elements [J/m], evaluated on energy steps only.
@@ -311,7 +379,7 @@ double strain_energy(const ElementSet& set, const ElasticConstants& c, const dou
   double energy = 0;
   for (long k = 0; k < long(set.size()); ++k)
     energy += s.area0[k] *
-              Law::energy_density(kinematics<false>(s, k, corners<double>(s, k), u, u), c);
+              Law::energy_density(kinematics<false>(s, k, gather_corners<double>(s, k), u, u), c);
   return energy;
 }
 
@@ -330,9 +398,9 @@ void stresses_law(const ElementSet& s, const ElasticConstants& c, const double* 
   out.assign(3 * s.size(), 0.0);
   const ElementView view(s);
   for (long k = 0; k < long(s.size()); ++k) {
-    const auto kin = kinematics<true>(view, k, corners<double>(view, k), u, v);
+    const auto kin = kinematics<true>(view, k, gather_corners<double>(view, k), u, v);
     const Stress2 t = Law::template stress<true>(kin, c);
-    const std::size_t e = 3 * std::size_t(s.mesh_index[k]);
+    const std::size_t e = 3 * std::size_t(k);
     out[e] = t.xx;
     out[e + 1] = t.yy;
     out[e + 2] = t.xy;
@@ -340,6 +408,25 @@ void stresses_law(const ElementSet& s, const ElasticConstants& c, const double* 
 }
 
 }  // namespace
+
+std::string simd_variant() {
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") &&
+                      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+  const std::string best = avx512 ? "avx512" : avx2 ? "avx2" : "generic";
+  const char* asked = std::getenv("FDEM_SIMD");
+  if (!asked || !*asked) return best;
+  const std::string wanted = asked;
+  const std::string order[] = {"generic", "avx2", "avx512"};
+  const auto rank = [&](const std::string& name) {
+    return std::find(std::begin(order), std::end(order), name) - std::begin(order);
+  };
+  if (rank(wanted) == 3)
+    throw InputError("FDEM_SIMD='" + wanted + "': expected generic, avx2 or avx512");
+  if (rank(wanted) > rank(best))
+    throw InputError("FDEM_SIMD='" + wanted + "': this CPU offers at most " + best);
+  return wanted;
+}
 
 ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
@@ -360,7 +447,7 @@ void element_stresses(LawKind law, const ElementSet& elements, const ElasticCons
 long first_inverted_element(const ElementSet& elements, const double* u) {
   const ElementView view(elements);
   for (long k = 0; k < long(elements.size()); ++k) {
-    const Kinematics kin = kinematics<false>(view, k, corners<double>(view, k), u, u);
+    const Kinematics kin = kinematics<false>(view, k, gather_corners<double>(view, k), u, u);
     if (!(MunjizaLaw::jacobian(kin) > 0.0)) return k;
   }
   return -1;

@@ -22,22 +22,29 @@ struct ElementPass {
   bool inverted = false;     ///< some element has J <= 0 or a NaN
 };
 
-/// Adds the internal force f_a += (1/2) T n_a of every element to `f`
-/// (2 values per node, interleaved x, y) from displacements `u` and
-/// velocities `v` (same layout). n_a is the length-weighted outward normal
-/// of the edge opposite node a, current for `munjiza`, reference for
-/// `linear`. Runs on the OpenMP threads; the result does not depend on
-/// their number. Allocates nothing.
+/// Adds the internal force f_a += (1/2) T n_a of every element to `f` from
+/// displacements `u` and velocities `v` (2 values per node, interleaved x,
+/// y). `f` has `elements.force_size()` values: the nodal forces in the same
+/// layout, then the halo slots, which must be zero and are left zero. n_a
+/// is the length-weighted outward normal of the edge opposite node a,
+/// current for `munjiza`, reference for `linear`. Runs on the OpenMP
+/// threads; the result does not depend on their number. Allocates nothing.
 ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy);
 
-/// Cauchy stress (xx, yy, xy) of every element, in mesh order, into `stress`
-/// (3 per element) [Pa].
+/// The element loop's instruction set: "avx512", "avx2" or "generic", the
+/// best this CPU offers unless the environment variable FDEM_SIMD names a
+/// lower one (to compare variants). Throws InputError for a FDEM_SIMD that
+/// is unknown or above what the CPU offers.
+std::string simd_variant();
+
+/// Cauchy stress (xx, yy, xy) of every element into `stress` (3 per
+/// element) [Pa].
 void element_stresses(LawKind law, const ElementSet& elements, const ElasticConstants& constants,
                       const double* u, const double* v, std::vector<double>& stress);
 
-/// Index, in set order, of the first element with J <= 0 or a NaN; -1 if
+/// Index of the first element with J <= 0 or a NaN; -1 if
 /// none. The slow path that names the element after a failed pass.
 long first_inverted_element(const ElementSet& elements, const double* u);
 

@@ -116,7 +116,7 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   u_.assign(dofs, 0.0);
   v_.assign(dofs, 0.0);
   v_prev_.assign(dofs, 0.0);
-  f_.assign(dofs, 0.0);
+  f_.assign(elements_.force_size(), 0.0);  // the nodal forces, then the halo slots
   initial_velocities();
 }
 
@@ -181,7 +181,7 @@ void Simulation::step() {
   // 3. External and body forces.
   bcs_.add_tractions(t, f_.data());
   if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
-    for (std::size_t d = 0; d < f_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
+    for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
 
   // 4-5. Kick and boundary velocities.
   kick();
@@ -296,8 +296,7 @@ void Simulation::report_instability(const char* what) const {
   msg << "unstable at step " << step_ << " (t = " << time() << " s): ";
   const long k = first_inverted_element(elements_, u_.data());
   if (k >= 0) {
-    const int32_t e = elements_.mesh_index[k];
-    msg << "element " << (mesh_.triangle_ids.empty() ? e : mesh_.triangle_ids[e])
+    msg << "element " << (mesh_.triangle_ids.empty() ? k : mesh_.triangle_ids[k])
         << " is inverted or NaN (J <= 0)";
   } else {
     msg << what << " (kinetic + strain energy exceeds 10x the energy put in)";

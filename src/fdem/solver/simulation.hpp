@@ -147,7 +147,7 @@ class Simulation {
   std::vector<double> u_;          ///< u^n [m]
   std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
   std::vector<double> v_prev_;     ///< v^{n-1/2} after the kick [m/s]
-  std::vector<double> f_;          ///< f^n [N/m]
+  std::vector<double> f_;          ///< f^n [N/m], then the element set's halo slots
   double mass_damping_ = 0;        ///< alpha [1/s]
   std::array<double, 2> gravity_{};
 
