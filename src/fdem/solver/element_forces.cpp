@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/parallel.hpp"
 #include "fdem/material/element_laws.hpp"
 
 namespace fdem {
@@ -17,10 +18,6 @@ LawKind law_kind(const std::string& key) {
 }
 
 namespace {
-
-/// Meshes smaller than this run on one thread: below it the parallel
-/// region's start-up and barriers cost more than the work.
-constexpr long kParallelMin = 4096;
 
 /// Four or eight doubles, one element per lane (GCC vector extension:
 /// compiles to AVX or AVX-512 where enabled, to pairs of SSE2 operations
@@ -353,15 +350,20 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   // Each part's sums, added in part order below: the total, too, does not
   // depend on the thread count.
   PassSums part_sums[kMaxParts];
-  const bool parallel = omp_get_max_threads() > 1 && parts > 1 && long(set.size()) >= kParallelMin;
-  // Parts never write to the same place, so the threads run their parts
-  // without waiting for each other; the region's closing barrier is the
-  // only synchronisation.
-#pragma omp parallel if (parallel)
-  {
-    const long threads = omp_get_num_threads(), me = omp_get_thread_num();
-    for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p)
-      range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, f, part_sums[p]);
+  const auto run_part = [&](long p) {
+    range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, f, part_sums[p]);
+  };
+  if (parts > 1 && run_parallel(long(set.size()))) {
+    // Parts never write to the same place, so the threads run their parts
+    // without waiting for each other; the region's closing barrier is the
+    // only synchronisation.
+#pragma omp parallel
+    {
+      const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+      for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
+    }
+  } else {
+    for (long p = 0; p < parts; ++p) run_part(p);
   }
   sum_halo_slots(set, f);
   ElementPass pass;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/parallel.hpp"
 
 namespace fdem {
 
@@ -18,9 +19,6 @@ double EnergyBalance::balance_error() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Loops shorter than this run on one thread (see element_forces.cpp).
-constexpr long kParallelMin = 4096;
 
 /// Adds the seconds since `start` to `phase` and restarts the clock.
 void lap(Clock::time_point& start, double& phase) {
@@ -114,9 +112,11 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   inv_mass_.resize(dofs);
   for (std::size_t d = 0; d < dofs; ++d) inv_mass_[d] = 1.0 / mass_[d / 2];
   u_.assign(dofs, 0.0);
+  u_next_.assign(dofs, 0.0);
   v_.assign(dofs, 0.0);
   v_prev_.assign(dofs, 0.0);
   f_.assign(elements_.force_size(), 0.0);  // the nodal forces, then the halo slots
+  prescribed_force_.assign(bcs_.prescribed_dofs().size(), 0.0);
   initial_velocities();
 }
 
@@ -183,9 +183,12 @@ void Simulation::step() {
   if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
     for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
 
-  // 4-5. Kick and boundary velocities.
-  kick();
+  // 4-5. Kick and drift, then boundary velocities.
+  const std::vector<int32_t>& prescribed = bcs_.prescribed_dofs();
+  for (std::size_t k = 0; k < prescribed.size(); ++k) prescribed_force_[k] = f_[prescribed[k]];
+  kick_and_drift();
   bcs_.apply_velocities(t + 0.5 * dt_, v_.data());
+  for (int32_t d : prescribed) u_next_[d] = u_[d] + dt_ * v_[d];
 
   // 6. Energy, probes and output at t^n.
   account_energy(pass, contact);
@@ -193,20 +196,8 @@ void Simulation::step() {
   for (StepObserver* o : observers_) o->observe(*this);
   lap(clock, phases_.output);
 
-  // 7. Drift; the same pass clears f for the next step's assembly, one
-  // sweep over the dofs instead of two.
-  const double dt = dt_;
-  double* u = u_.data();
-  double* f = f_.data();
-  const double* v = v_.data();
-  const long dofs = long(u_.size());
-#pragma omp parallel for schedule(static) if (dofs >= kParallelMin)
-  for (long d = 0; d < dofs; ++d) {
-    u[d] += dt * v[d];
-    f[d] = 0.0;
-  }
+  std::swap(u_, u_next_);
   ++step_;
-  lap(clock, phases_.integration);
 }
 
 void Simulation::run() {
@@ -216,19 +207,35 @@ void Simulation::run() {
 // Central difference with mass-proportional damping C = alpha M, the damping
 // force taken at the mean velocity (v^{n-1/2} + v^{n+1/2})/2:
 //   m (v^{n+1/2} - v^{n-1/2}) / dt = f^n - alpha m (v^{n+1/2} + v^{n-1/2})/2
-// (Belytschko, Liu & Moran 2000, sec. 6.2.1).
-void Simulation::kick() {
+// (Belytschko, Liu & Moran 2000, sec. 6.2.1), then the drift
+//   u^{n+1} = u^n + dt v^{n+1/2}
+// into u_next_, so that the observers still see u^n. One sweep over the
+// dofs does both and clears f for the next step's assembly.
+namespace {
+
+/// The kick and drift of dofs [begin, end); see kick_and_drift().
+void kick_and_drift_range(long begin, long end, double keep, double scale, double dt,
+                          const double* __restrict vp, const double* __restrict im,
+                          const double* __restrict u, double* __restrict f, double* __restrict v,
+                          double* __restrict u_next) {
+  for (long d = begin; d < end; ++d) {
+    v[d] = keep * vp[d] + scale * f[d] * im[d];
+    u_next[d] = u[d] + dt * v[d];
+    f[d] = 0.0;
+  }
+}
+
+}  // namespace
+
+void Simulation::kick_and_drift() {
   std::swap(v_, v_prev_);  // v_prev_ = v^{n-1/2}
   const double dt = dt_;
   const double a = 0.5 * mass_damping_ * dt;
   const double keep = (1.0 - a) / (1.0 + a), scale = dt / (1.0 + a);
-  const double* vp = v_prev_.data();
-  const double* f = f_.data();
-  const double* im = inv_mass_.data();
-  double* v = v_.data();
-  const long dofs = long(v_.size());
-#pragma omp parallel for schedule(static) if (dofs >= kParallelMin)
-  for (long d = 0; d < dofs; ++d) v[d] = keep * vp[d] + scale * f[d] * im[d];
+  parallel_ranges(long(v_.size()), [&](long begin, long end) {
+    kick_and_drift_range(begin, end, keep, scale, dt, v_prev_.data(), inv_mass_.data(), u_.data(),
+                         f_.data(), v_.data(), u_next_.data());
+  });
 }
 
 // Energy increments of step n, by the work identity of the leapfrog:
@@ -251,13 +258,16 @@ void Simulation::account_energy(const ElementPass& pass, const ContactPass& cont
       work += m * gravity_[d % 2] * vbar * dt;
     }
   }
-  for (int32_t d : bcs_.prescribed_dofs()) {
+  const std::vector<int32_t>& prescribed = bcs_.prescribed_dofs();
+  for (std::size_t k = 0; k < prescribed.size(); ++k) {
+    const int32_t d = prescribed[k];
+    const double f = prescribed_force_[k];
     const double vbar = 0.5 * (v_[d] + v_prev_[d]);
     const double m = mass_[d / 2];
     // R + f_ext at the dof: f_ext there is gravity only (tractions skip
     // prescribed dofs), already counted above.
     const double reaction =
-        m * (v_[d] - v_prev_[d]) / dt + mass_damping_ * m * vbar - (f_[d] - m * gravity_[d % 2]);
+        m * (v_[d] - v_prev_[d]) / dt + mass_damping_ * m * vbar - (f - m * gravity_[d % 2]);
     work += reaction * vbar * dt;
   }
   work += bcs_.traction_power(t, v_.data(), v_prev_.data()) * dt;

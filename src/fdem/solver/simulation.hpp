@@ -24,8 +24,9 @@ class Simulation;
 class StepObserver {
  public:
   virtual ~StepObserver() = default;
-  /// Called at time t^n, when displacement u^n, force f^n and the
-  /// synchronised velocity (v^{n-1/2} + v^{n+1/2})/2 are all available.
+  /// Called at time t^n, when displacement u^n, the contact forces of step
+  /// n and the synchronised velocity (v^{n-1/2} + v^{n+1/2})/2 are all
+  /// available.
   virtual void observe(const Simulation& sim) = 0;
 };
 
@@ -65,12 +66,15 @@ class Simulation {
   ///   1. internal forces f^n from u^n and v^{n-1/2};
   ///   2. contact: broad phase when the skin is exceeded, then narrow phase;
   ///   3. external and body forces at t^n;
-  ///   4. kick: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping centred);
-  ///   5. boundary velocities: prescribed components take v(t^{n+1/2});
+  ///   4. kick: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping centred),
+  ///      and in the same sweep the drift u^{n+1} = u^n + dt v^{n+1/2},
+  ///      kept aside until the observers have run;
+  ///   5. boundary velocities: prescribed components take v(t^{n+1/2})
+  ///      (and their u^{n+1} follows);
   ///   6. energy bookkeeping, then probes and output at t^n;
-  ///   7. drift: u^{n+1} = u^n + dt v^{n+1/2}.
-  /// Observers run before the drift: that is the one instant where u, f and
-  /// v are known at the same time. Throws InstabilityError on NaN, an
+  ///   7. u^{n+1} becomes the displacement.
+  /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
+  /// displacement and synchronised velocity are known at the same time. Throws InstabilityError on NaN, an
   /// inverted element or runaway energy.
   void step();
 
@@ -126,7 +130,7 @@ class Simulation {
 
  private:
   void initial_velocities();
-  void kick();
+  void kick_and_drift();
   void account_energy(const ElementPass& pass, const ContactPass& contact);
   [[noreturn]] void report_instability(const char* what) const;
 
@@ -145,9 +149,11 @@ class Simulation {
   std::vector<double> mass_;       ///< lumped mass per node [kg/m]
   std::vector<double> inv_mass_;   ///< 1/m per dof
   std::vector<double> u_;          ///< u^n [m]
+  std::vector<double> u_next_;     ///< u^{n+1} once the step has drifted [m]
   std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
   std::vector<double> v_prev_;     ///< v^{n-1/2} after the kick [m/s]
   std::vector<double> f_;          ///< f^n [N/m], then the element set's halo slots
+  std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
   double mass_damping_ = 0;        ///< alpha [1/s]
   std::array<double, 2> gravity_{};
 
