@@ -67,13 +67,6 @@ struct ElementView {
         g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
 };
 
-/// Dof indices of the corners of elements k .. k + lanes - 1: where to
-/// gather from (d) or scatter to (s).
-template <class T>
-struct Corners {
-  uint32_t i0[lanes_of<T>], i1[lanes_of<T>], i2[lanes_of<T>];
-};
-
 /// Shuffle masks: for each result lane, its index into the lanes of the
 /// two shuffled vectors.
 using LaneIndex = int64_t __attribute__((vector_size(32)));
@@ -156,51 +149,32 @@ inline void scatter_add_xy(double* __restrict w, const uint32_t* i, const T& x, 
 }
 
 /// H and dF/dt of elements k.. (one per lane): [w1 - w0, w2 - w0] F0^{-1}
-/// for w = u, v. Without velocity, dF/dt is left zero (nothing reads it).
+/// for w = u, v. Each corner's u and v are gathered together, so that its
+/// indices are read once and then done with (keeping all of them at once
+/// spills registers). Without velocity, dF/dt is left zero (nothing reads
+/// it).
 template <bool with_velocity, class T>
-inline KinematicsOf<T> kinematics(const ElementView& s, long k, const Corners<T>& c,
-                                  const double* __restrict u, const double* __restrict v) {
-  T x0, y0, x1, y1, x2, y2;
-  gather_xy(u, c.i0, x0, y0);
-  gather_xy(u, c.i1, x1, y1);
-  gather_xy(u, c.i2, x2, y2);
-  const T a1x = x1 - x0, a1y = y1 - y0, a2x = x2 - x0, a2y = y2 - y0;
-  T b1x{}, b1y{}, b2x{}, b2y{};
-  if constexpr (with_velocity) {
-    gather_xy(v, c.i0, x0, y0);
-    gather_xy(v, c.i1, x1, y1);
-    gather_xy(v, c.i2, x2, y2);
-    b1x = x1 - x0, b1y = y1 - y0, b2x = x2 - x0, b2y = y2 - y0;
+inline KinematicsOf<T> kinematics(const ElementView& s, long k, const double* __restrict u,
+                                  const double* __restrict v) {
+  const uint32_t* corner[3] = {s.d0 + k, s.d1 + k, s.d2 + k};
+  T ux[3], uy[3], vx[3]{}, vy[3]{};
+  for (int a = 0; a < 3; ++a) {
+    gather_xy(u, corner[a], ux[a], uy[a]);
+    if constexpr (with_velocity) gather_xy(v, corner[a], vx[a], vy[a]);
   }
+  const T a1x = ux[1] - ux[0], a1y = uy[1] - uy[0], a2x = ux[2] - ux[0], a2y = uy[2] - uy[0];
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
   const T g10 = load<T>(s.g10 + k), g11 = load<T>(s.g11 + k);
   KinematicsOf<T> kin{a1x * g00 + a2x * g10, a1x * g01 + a2x * g11, a1y * g00 + a2y * g10,
                       a1y * g01 + a2y * g11, T{}, T{}, T{}, T{}};
   if constexpr (with_velocity) {
+    const T b1x = vx[1] - vx[0], b1y = vy[1] - vy[0], b2x = vx[2] - vx[0], b2y = vy[2] - vy[0];
     kin.d00 = b1x * g00 + b2x * g10;
     kin.d01 = b1x * g01 + b2x * g11;
     kin.d10 = b1y * g00 + b2y * g10;
     kin.d11 = b1y * g01 + b2y * g11;
   }
   return kin;
-}
-
-template <class T>
-inline Corners<T> corners(const uint32_t* __restrict i0, const uint32_t* __restrict i1,
-                          const uint32_t* __restrict i2, long k) {
-  Corners<T> c;
-  for (long l = 0; l < lanes_of<T>; ++l) {
-    c.i0[l] = i0[k + l];
-    c.i1[l] = i1[k + l];
-    c.i2[l] = i2[k + l];
-  }
-  return c;
-}
-
-/// Where elements k.. gather u and v from.
-template <class T>
-inline Corners<T> gather_corners(const ElementView& s, long k) {
-  return corners<T>(s.d0, s.d1, s.d2, k);
 }
 
 /// Sums that a pass over elements reports.
@@ -223,12 +197,18 @@ struct LaneSums {
   }
 };
 
-/// Forces of elements k .. k + lanes - 1, added to f.
+/// The forces f1, f2 on nodes 1 and 2 of elements k.. (one per lane);
+/// f0 = -(f1 + f2).
+template <class T>
+struct EdgeForces {
+  T f1x, f1y, f2x, f2y;
+};
+
+/// The nodal forces of elements k.. from their kinematics; adds their
+/// damping power and inverted count to `sums`.
 template <class Law, bool with_damping, class T>
-inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
-                           const double* __restrict u, const double* __restrict v,
-                           double* __restrict f, LaneSums<T>& sums) {
-  const KinematicsOf<T> kin = kinematics<with_damping>(s, k, gather_corners<T>(s, k), u, v);
+inline EdgeForces<T> edge_forces(const ElementView& s, long k, const KinematicsOf<T>& kin,
+                                 const ElasticConstants& c, LaneSums<T>& sums) {
   const T j = Law::jacobian(kin);
   const StressOf<T> t = Law::template stress<with_damping>(kin, c);
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
@@ -250,21 +230,32 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
     m2y = c10 * g10 + c11 * g11;
   }
   const T a = -area;
-  const T f1x = a * (t.xx * m1x + t.xy * m1y), f1y = a * (t.xy * m1x + t.yy * m1y);
-  const T f2x = a * (t.xx * m2x + t.xy * m2y), f2y = a * (t.xy * m2x + t.yy * m2y);
-  T power{};
+  sums.inverted += j > 0.0 ? T{} : T{} + 1.0;
   if constexpr (with_damping) {
     // Viscous power of the eta D stress over the element's current area.
-    power = (Law::current_normals ? area * j : area) * c.eta * t.dd;
+    sums.power += (Law::current_normals ? area * j : area) * c.eta * t.dd;
   }
-  // Lane by lane: lanes may share a node, and each node then receives its
-  // adds in element order.
-  const Corners<T> at = corners<T>(s.s0, s.s1, s.s2, k);
-  scatter_add_xy(f, at.i0, -(f1x + f2x), -(f1y + f2y));
-  scatter_add_xy(f, at.i1, f1x, f1y);
-  scatter_add_xy(f, at.i2, f2x, f2y);
-  sums.inverted += j > 0.0 ? T{} : T{} + 1.0;
-  if constexpr (with_damping) sums.power += power;
+  return {a * (t.xx * m1x + t.xy * m1y), a * (t.xy * m1x + t.yy * m1y),
+          a * (t.xx * m2x + t.xy * m2y), a * (t.xy * m2x + t.yy * m2y)};
+}
+
+/// Adds the forces of elements k.. to f, lane by lane: lanes may share a
+/// node, and each node then receives its adds in element order.
+template <class T>
+inline void scatter_forces(const ElementView& s, long k, const EdgeForces<T>& e,
+                           double* __restrict f) {
+  scatter_add_xy(f, s.s0 + k, -(e.f1x + e.f2x), -(e.f1y + e.f2y));
+  scatter_add_xy(f, s.s1 + k, e.f1x, e.f1y);
+  scatter_add_xy(f, s.s2 + k, e.f2x, e.f2y);
+}
+
+/// Forces of elements k .. k + lanes - 1, added to f.
+template <class Law, bool with_damping, class T>
+inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
+                           const double* __restrict u, const double* __restrict v,
+                           double* __restrict f, LaneSums<T>& sums) {
+  const KinematicsOf<T> kin = kinematics<with_damping, T>(s, k, u, v);
+  scatter_forces(s, k, edge_forces<Law, with_damping>(s, k, kin, c, sums), f);
 }
 
 /// Elements [begin, end) of one part: groups in SIMD lanes, the rest one by
@@ -381,7 +372,7 @@ double strain_energy(const ElementSet& set, const ElasticConstants& c, const dou
   double energy = 0;
   for (long k = 0; k < long(set.size()); ++k)
     energy += s.area0[k] *
-              Law::energy_density(kinematics<false>(s, k, gather_corners<double>(s, k), u, u), c);
+              Law::energy_density(kinematics<false, double>(s, k, u, u), c);
   return energy;
 }
 
@@ -400,7 +391,7 @@ void stresses_law(const ElementSet& s, const ElasticConstants& c, const double* 
   out.assign(3 * s.size(), 0.0);
   const ElementView view(s);
   for (long k = 0; k < long(s.size()); ++k) {
-    const auto kin = kinematics<true>(view, k, gather_corners<double>(view, k), u, v);
+    const auto kin = kinematics<true, double>(view, k, u, v);
     const Stress2 t = Law::template stress<true>(kin, c);
     const std::size_t e = 3 * std::size_t(k);
     out[e] = t.xx;
@@ -449,7 +440,7 @@ void element_stresses(LawKind law, const ElementSet& elements, const ElasticCons
 long first_inverted_element(const ElementSet& elements, const double* u) {
   const ElementView view(elements);
   for (long k = 0; k < long(elements.size()); ++k) {
-    const Kinematics kin = kinematics<false>(view, k, gather_corners<double>(view, k), u, u);
+    const Kinematics kin = kinematics<false, double>(view, k, u, u);
     if (!(MunjizaLaw::jacobian(kin) > 0.0)) return k;
   }
   return -1;
