@@ -216,40 +216,37 @@ TEST(EnergyConsistency, MunjizaForcesAreMinusEnergyGradient) {
   }
 }
 
-// Parts write to disjoint places: a node of one part only takes its own dof,
-// every halo node one slot per part, in part order, and no slot is used by two
-// parts.
-TEST(ElementSet, PartsNeverWriteToTheSamePlace) {
+// Every corner of every element has exactly one slot, listed once, under its
+// own node, in element order; parts start on multiples of 8 and cover the
+// set.
+TEST(ElementSet, EachCornerHasOneSlotUnderItsNode) {
   const Mesh m = irregular_square();
   const ElementSet s = make_element_set(m, 4);
-  ASSERT_EQ(s.size(), m.element_count());
+  const std::size_t ne = s.size();
+  ASSERT_EQ(ne, m.element_count());
   ASSERT_EQ(s.part_count(), 4u);
-  std::vector<int> writer(s.force_size(), -1);  // the part that writes each value
-  for (std::size_t p = 0; p < s.part_count(); ++p)
-    for (std::size_t k = s.part_begin[p]; k < s.part_begin[p + 1]; ++k)
-      for (int a = 0; a < 3; ++a) {
-        const uint32_t d = (a == 0 ? s.d0 : a == 1 ? s.d1 : s.d2)[k];
-        const uint32_t w = (a == 0 ? s.s0 : a == 1 ? s.s1 : s.s2)[k];
-        ASSERT_EQ(d % 2, 0u);
-        ASSERT_TRUE(w == d || w >= s.dofs) << "a shared node's force goes to a slot";
-        ASSERT_TRUE(writer[w] == -1 || writer[w] == int(p)) << "value " << w;
-        writer[w] = int(p);
-      }
-  // Every slot of a halo node is written, by increasing parts.
-  EXPECT_FALSE(s.halo_dof.empty());
-  for (std::size_t h = 0; h < s.halo_dof.size(); ++h) {
-    ASSERT_EQ(writer[s.halo_dof[h]], -1) << "no part writes a halo node's dof itself";
-    ASSERT_GE(s.halo_slot_begin[h + 1] - s.halo_slot_begin[h], 2u);
-    for (uint32_t slot = s.halo_slot_begin[h]; slot + 1 < s.halo_slot_begin[h + 1]; ++slot)
-      ASSERT_LT(writer[s.dofs + 2 * slot], writer[s.dofs + 2 * (slot + 1)]);
-  }
+  EXPECT_EQ(s.part_begin.front(), 0u);
+  EXPECT_EQ(s.part_begin.back(), ne);
+  for (std::size_t p = 1; p < s.part_count(); ++p) EXPECT_EQ(s.part_begin[p] % 8, 0u);
+  ASSERT_EQ(s.force_size(), 2 * m.node_count() + 6 * ne);
+  std::vector<int> listed(3 * ne, 0);
+  for (std::size_t n = 0; n < m.node_count(); ++n)
+    for (uint32_t i = s.node_slot_begin[n]; i < s.node_slot_begin[n + 1]; ++i) {
+      const uint32_t slot = s.node_slots[i];
+      const std::size_t a = slot / (2 * ne), k = slot % (2 * ne);
+      ASSERT_LT(a, 3u);
+      ASSERT_LT(k, ne) << "an x slot, never a y slot";
+      ASSERT_EQ(std::size_t(m.triangles[k][a]), n);
+      ++listed[a * ne + k];
+      if (i > s.node_slot_begin[n]) ASSERT_LT(s.node_slots[i - 1] % (2 * ne), k);
+    }
+  for (int count : listed) ASSERT_EQ(count, 1);
 }
 
-// Splitting the elements into parts only regroups the sums at the halo
-// nodes: forces agree with one part to round-off (a few ulp of the largest
-// element force), and the slots come back zero, so a second pass gives the
-// same forces bit for bit.
-TEST(ElementSet, PartsGiveTheSameForcesAsOnePart) {
+// The parts only decide which thread computes an element; a node's sum runs
+// over its corners in the same order for any split, so the forces are the
+// same bit for bit, and a second pass over the same state gives them again.
+TEST(ElementSet, PartsGiveTheSameForcesBitForBit) {
   const Mesh m = irregular_square();
   const ElasticConstants c = steel_like();
   const double g[4] = {0.03, 0.01, 0.02, -0.02};
@@ -259,15 +256,15 @@ TEST(ElementSet, PartsGiveTheSameForcesAsOnePart) {
   for (double& x : u) x += noise(rng);
   const std::vector<double> v(u.size(), 1e-3);
   const ElementSet one = make_element_set(m, 1), four = make_element_set(m, 4);
-  ASSERT_EQ(one.force_size(), u.size());
   std::vector<double> f1(one.force_size(), 0.0), f4(four.force_size(), 0.0);
   add_element_forces(LawKind::munjiza, one, c, u.data(), v.data(), f1.data(), false);
   add_element_forces(LawKind::munjiza, four, c, u.data(), v.data(), f4.data(), false);
-  double scale = 0;
-  for (double x : f1) scale = std::max(scale, std::abs(x));
-  ASSERT_GT(scale, 0.0);
-  for (std::size_t d = 0; d < u.size(); ++d) ASSERT_NEAR(f4[d], f1[d], 1e-14 * scale) << d;
-  for (std::size_t d = u.size(); d < f4.size(); ++d) ASSERT_EQ(f4[d], 0.0) << "slot " << d;
+  double largest = 0;
+  for (std::size_t d = 0; d < u.size(); ++d) {
+    ASSERT_EQ(f4[d], f1[d]) << d;
+    largest = std::max(largest, std::abs(f1[d]));
+  }
+  ASSERT_GT(largest, 0.0);
   const std::vector<double> once(f4.begin(), f4.begin() + long(u.size()));
   std::fill(f4.begin(), f4.begin() + long(u.size()), 0.0);
   add_element_forces(LawKind::munjiza, four, c, u.data(), v.data(), f4.data(), false);

@@ -23,14 +23,15 @@ using Json = nlohmann::json;
 const std::string kCracked = (fs::path(FDEM_TEST_DATA) / "small_cracked.toml").string();
 const std::string kPlate = (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string();
 
-/// The cracked plate for 1-5 s: 24,967 steps with clapping and rubbing
-/// faces (friction history), 5 VTU snapshots, and a checkpoint every 0.1 s
-/// of wall time. A crack-monitor row every step fills the 64 KiB buffer of
-/// crack_mid.csv every 160 steps (5-40 ms), so a run killed between two
+/// The cracked plate for 0.5-5 s: 49,934 steps with clapping and rubbing
+/// faces (friction history), 5 VTU snapshots, and a checkpoint every 0.02 s
+/// of wall time, so the first one comes long before the end. A
+/// crack-monitor row every step fills the 64 KiB buffer of crack_mid.csv
+/// every 160 steps (1-5 ms), so a run killed between two
 /// checkpoints has rows on disk past the last one, which a resume must cut.
 const std::string kLong =
-    "--quiet --threads 1 --set time.duration=3e-4 --set output.fields_every=5000 "
-    "--set output.checkpoint_every=0.1 --set monitors.every=1";
+    "--quiet --threads 1 --set time.duration=6e-4 --set output.fields_every=10000 "
+    "--set output.checkpoint_every=0.02 --set monitors.every=1";
 
 /// The time in the last row of a CSV file [s].
 double last_time(const fs::path& csv) {

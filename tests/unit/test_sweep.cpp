@@ -287,8 +287,8 @@ TEST(Sweep, InterruptedOrKilledSweepsResumeEveryPointOnce) {
   const fs::path file = dir / "sweep.toml";
   const fs::path cracked = fs::path(FDEM_TEST_DATA) / "small_cracked.toml";
   write(file, "base = \"" + cracked.string() +
-                  "\"\nset = [\"time.duration=2e-4\", \"output.fields_every=0\", "
-                  "\"output.checkpoint_every=0.1\"]\n"
+                  "\"\nset = [\"time.duration=8e-4\", \"output.fields_every=0\", "
+                  "\"output.checkpoint_every=0.02\"]\n"
                   "[grid]\n\"excitation.0.strain\" = [1e-5, 2e-5]\n");
   const std::string args = "sweep " + file.string() + " -o " + out.string();
   const std::string p0 = "p000_strain=1e-05", p1 = "p001_strain=2e-05";

@@ -52,19 +52,17 @@ struct ElementView {
   const uint32_t* __restrict d0;
   const uint32_t* __restrict d1;
   const uint32_t* __restrict d2;
-  const uint32_t* __restrict s0;
-  const uint32_t* __restrict s1;
-  const uint32_t* __restrict s2;
   const double* __restrict g00;
   const double* __restrict g01;
   const double* __restrict g10;
   const double* __restrict g11;
   const double* __restrict area0;
+  long ne;  ///< element count: the stride of the corner slots
 
   explicit ElementView(const ElementSet& s)
-      : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), s0(s.s0.data()), s1(s.s1.data()),
-        s2(s.s2.data()), g00(s.g00.data()),
-        g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
+      : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), g00(s.g00.data()),
+        g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()),
+        ne(long(s.size())) {}
 };
 
 /// Shuffle masks: for each result lane, its index into the lanes of the
@@ -115,37 +113,10 @@ inline void gather_xy(const double* __restrict w, const uint32_t* i, T& x, T& y)
   }
 }
 
-/// w[0] += p[0], w[1] += p[1] as one 16-byte load, add and store.
-inline void add_pair(double* __restrict w, Pair p) {
-  p += load<Pair>(w);
-  std::memcpy(w, &p, sizeof p);
-}
-
-/// Lanes 2 j and 2 j + 1 of v as a pair.
+/// Stores the lanes of x at p.
 template <class T>
-inline Pair pair_of(const T& v, int j) {
-  Pair p;
-  std::memcpy(&p, reinterpret_cast<const double*>(&v) + 2 * j, sizeof p);
-  return p;
-}
-
-/// w[i[l]] += x[l], w[i[l] + 1] += y[l] for each lane, lane by lane in lane
-/// order (lanes may share a node: each add reads the previous one's
-/// store); the inverse unpack of gather_xy gives each lane's (x, y) as one
-/// pair.
-template <class T>
-inline void scatter_add_xy(double* __restrict w, const uint32_t* i, const T& x, const T& y) {
-  if constexpr (std::is_same_v<T, double>) {
-    w[i[0]] += x;
-    w[i[0] + 1] += y;
-  } else {
-    T a, b;  // x0 y0 x2 y2 ..., x1 y1 x3 y3 ...
-    unpack(x, y, a, b);
-    for (int l = 0; l < lanes_of<T>; l += 2) {
-      add_pair(w + i[l], pair_of(a, l / 2));
-      add_pair(w + i[l + 1], pair_of(b, l / 2));
-    }
-  }
+inline void store(double* p, const T& x) {
+  std::memcpy(p, &x, sizeof x);
 }
 
 /// H and dF/dt of elements k.. (one per lane): [w1 - w0, w2 - w0] F0^{-1}
@@ -239,38 +210,41 @@ inline EdgeForces<T> edge_forces(const ElementView& s, long k, const KinematicsO
           a * (t.xx * m2x + t.xy * m2y), a * (t.xy * m2x + t.yy * m2y)};
 }
 
-/// Adds the forces of elements k.. to f, lane by lane: lanes may share a
-/// node, and each node then receives its adds in element order.
+/// Stores the corner forces of elements k.. in their slots (element_set.hpp):
+/// six whole vectors, no gathers or shuffles.
 template <class T>
-inline void scatter_forces(const ElementView& s, long k, const EdgeForces<T>& e,
-                           double* __restrict f) {
-  scatter_add_xy(f, s.s0 + k, -(e.f1x + e.f2x), -(e.f1y + e.f2y));
-  scatter_add_xy(f, s.s1 + k, e.f1x, e.f1y);
-  scatter_add_xy(f, s.s2 + k, e.f2x, e.f2y);
+inline void store_forces(double* __restrict slots, long ne, long k, const EdgeForces<T>& e) {
+  store(slots + k, -(e.f1x + e.f2x));
+  store(slots + ne + k, -(e.f1y + e.f2y));
+  store(slots + 2 * ne + k, e.f1x);
+  store(slots + 3 * ne + k, e.f1y);
+  store(slots + 4 * ne + k, e.f2x);
+  store(slots + 5 * ne + k, e.f2y);
 }
 
-/// Forces of elements k .. k + lanes - 1, added to f.
+/// Corner forces of elements k .. k + lanes - 1, into their slots.
 template <class Law, bool with_damping, class T>
 inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
                            const double* __restrict u, const double* __restrict v,
-                           double* __restrict f, LaneSums<T>& sums) {
+                           double* __restrict slots, LaneSums<T>& sums) {
   const KinematicsOf<T> kin = kinematics<with_damping, T>(s, k, u, v);
-  scatter_forces(s, k, edge_forces<Law, with_damping>(s, k, kin, c, sums), f);
+  store_forces(slots, s.ne, k, edge_forces<Law, with_damping>(s, k, kin, c, sums));
 }
 
 /// Elements [begin, end) of one part: groups in SIMD lanes, the rest one by
-/// one. Which elements share a group depends only on the part, not on the
-/// thread that runs it, so the arithmetic is the same for any thread count.
+/// one. Parts start at multiples of 8, so which elements share a group does
+/// not depend on the thread that runs the part: the arithmetic is the same
+/// for any thread count.
 template <class Law, bool with_damping, class T>
 inline void element_range(const ElementView& s, long begin, long end, const ElasticConstants& c,
                           const double* __restrict u, const double* __restrict v,
-                          double* __restrict f, PassSums& sums) {
+                          double* __restrict slots, PassSums& sums) {
   LaneSums<T> lanes;
   LaneSums<double> rest;
   long k = begin;
   for (; k + lanes_of<T> <= end; k += lanes_of<T>)
-    element_forces<Law, with_damping, T>(s, k, c, u, v, f, lanes);
-  for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, f, rest);
+    element_forces<Law, with_damping, T>(s, k, c, u, v, slots, lanes);
+  for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, slots, rest);
   lanes.add_to(sums);
   rest.add_to(sums);
 }
@@ -316,19 +290,21 @@ RangeFn range_for_cpu() {
                              : range_generic<Law, with_damping>;
 }
 
-/// Adds each halo node's slots, in part order, to its nodal force, and
-/// clears them for the next pass.
-void sum_halo_slots(const ElementSet& set, double* f) {
-  for (std::size_t h = 0; h < set.halo_dof.size(); ++h) {
-    double x = 0, y = 0;
-    for (uint32_t slot = set.halo_slot_begin[h]; slot < set.halo_slot_begin[h + 1]; ++slot) {
-      double* w = f + set.dofs + 2 * std::size_t(slot);
-      x += w[0];
-      y += w[1];
-      w[0] = w[1] = 0.0;
+/// Adds to the forces of nodes [begin, end) their corner slots, in the
+/// set's fixed order (element_set.hpp).
+void sum_corner_forces(const ElementSet& set, long begin, long end, double* __restrict f) {
+  const double* __restrict x = f + set.dofs;
+  const double* __restrict y = x + set.size();
+  const uint32_t* __restrict first = set.node_slot_begin.data();
+  const uint32_t* __restrict slot = set.node_slots.data();
+  for (long n = begin; n < end; ++n) {
+    double fx = 0, fy = 0;
+    for (uint32_t i = first[n]; i < first[n + 1]; ++i) {
+      fx += x[slot[i]];
+      fy += y[slot[i]];
     }
-    f[set.halo_dof[h]] += x;
-    f[set.halo_dof[h] + 1] += y;
+    f[2 * n] += fx;
+    f[2 * n + 1] += fy;
   }
 }
 
@@ -337,26 +313,28 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
                      const double* v, double* f) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, with_damping>();
-  const long parts = long(set.part_count());
+  const long parts = long(set.part_count()), nodes = long(set.dofs / 2);
+  double* slots = f + set.dofs;
   // Each part's sums, added in part order below: the total, too, does not
   // depend on the thread count.
   PassSums part_sums[kMaxParts];
   const auto run_part = [&](long p) {
-    range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, f, part_sums[p]);
+    range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, slots, part_sums[p]);
   };
-  if (parts > 1 && run_parallel(long(set.size()))) {
-    // Parts never write to the same place, so the threads run their parts
-    // without waiting for each other; the region's closing barrier is the
-    // only synchronisation.
+  if (run_parallel(long(set.size()))) {
+    // Elements write their own slots only, and nodes their own forces: one
+    // barrier between the two passes is the only synchronisation.
 #pragma omp parallel
     {
       const long threads = omp_get_num_threads(), me = omp_get_thread_num();
       for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
+#pragma omp barrier
+      sum_corner_forces(set, me * nodes / threads, (me + 1) * nodes / threads, f);
     }
   } else {
     for (long p = 0; p < parts; ++p) run_part(p);
+    sum_corner_forces(set, 0, nodes, f);
   }
-  sum_halo_slots(set, f);
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
     pass.damping_power += part_sums[p].power;

@@ -25,7 +25,7 @@ struct ElementPass {
 /// Adds the internal force f_a += (1/2) T n_a of every element to `f` from
 /// displacements `u` and velocities `v` (2 values per node, interleaved x,
 /// y). `f` has `elements.force_size()` values: the nodal forces in the same
-/// layout, then the halo slots, which must be zero and are left zero. n_a
+/// layout, then the corner slots, scratch space that the pass overwrites. n_a
 /// is the length-weighted outward normal of the edge opposite node a,
 /// current for `munjiza`, reference for `linear`. Runs on the OpenMP
 /// threads; the result does not depend on their number. Allocates nothing.

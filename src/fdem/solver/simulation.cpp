@@ -115,7 +115,7 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   u_next_.assign(dofs, 0.0);
   v_.assign(dofs, 0.0);
   v_prev_.assign(dofs, 0.0);
-  f_.assign(elements_.force_size(), 0.0);  // the nodal forces, then the halo slots
+  f_.assign(elements_.force_size(), 0.0);  // the nodal forces, then the corner slots
   prescribed_force_.assign(bcs_.prescribed_dofs().size(), 0.0);
   initial_velocities();
 }

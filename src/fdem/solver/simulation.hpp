@@ -152,7 +152,7 @@ class Simulation {
   std::vector<double> u_next_;     ///< u^{n+1} once the step has drifted [m]
   std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
   std::vector<double> v_prev_;     ///< v^{n-1/2} after the kick [m/s]
-  std::vector<double> f_;          ///< f^n [N/m], then the element set's halo slots
+  std::vector<double> f_;          ///< f^n [N/m], then the element set's corner slots
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
   double mass_damping_ = 0;        ///< alpha [1/s]
   std::array<double, 2> gravity_{};
