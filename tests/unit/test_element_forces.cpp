@@ -217,8 +217,8 @@ TEST(EnergyConsistency, MunjizaForcesAreMinusEnergyGradient) {
 }
 
 // Every corner of every element has exactly one slot, listed once, under its
-// own node, in element order; parts start on multiples of 8 and cover the
-// set.
+// own node, in element order; the slots tile the slot area; parts start on
+// multiples of 8 and cover the set.
 TEST(ElementSet, EachCornerHasOneSlotUnderItsNode) {
   const Mesh m = irregular_square();
   const ElementSet s = make_element_set(m, 4);
@@ -228,18 +228,37 @@ TEST(ElementSet, EachCornerHasOneSlotUnderItsNode) {
   EXPECT_EQ(s.part_begin.front(), 0u);
   EXPECT_EQ(s.part_begin.back(), ne);
   for (std::size_t p = 1; p < s.part_count(); ++p) EXPECT_EQ(s.part_begin[p] % 8, 0u);
-  ASSERT_EQ(s.force_size(), 2 * m.node_count() + 6 * ne);
-  std::vector<int> listed(3 * ne, 0);
-  for (std::size_t n = 0; n < m.node_count(); ++n)
-    for (uint32_t i = s.node_slot_begin[n]; i < s.node_slot_begin[n + 1]; ++i) {
-      const uint32_t slot = s.node_slots[i];
-      const std::size_t a = slot / (2 * ne), k = slot % (2 * ne);
-      ASSERT_LT(a, 3u);
-      ASSERT_LT(k, ne) << "an x slot, never a y slot";
-      ASSERT_EQ(std::size_t(m.triangles[k][a]), n);
-      ++listed[a * ne + k];
-      if (i > s.node_slot_begin[n]) ASSERT_LT(s.node_slots[i - 1] % (2 * ne), k);
+  // Slot offset -> (element, corner), from the definition.
+  std::vector<long> owner(s.force_size() - s.dofs, -1);
+  for (std::size_t k = 0; k < ne; ++k)
+    for (std::size_t a = 0; a < 3; ++a) {
+      const uint32_t p = corner_slot(k, a);
+      ASSERT_EQ(p % 2, 0u);
+      ASSERT_LT(p + 1, owner.size());
+      ASSERT_EQ(owner[p], -1) << "two corners share a slot";
+      owner[p] = long(3 * k + a);
     }
+  ASSERT_EQ(s.zero_slot() + 2 + s.dofs, s.force_size());
+  std::vector<int> listed(3 * ne, 0);
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    long previous = -1;
+    bool padding = false;
+    for (std::size_t i = kRowSlots * s.node_row_begin[n]; i < kRowSlots * s.node_row_begin[n + 1];
+         ++i) {
+      if (s.node_slots[i] == s.zero_slot()) {
+        padding = true;  // only the end of the last row
+        continue;
+      }
+      ASSERT_FALSE(padding) << "node " << n;
+      const long corner = owner[s.node_slots[i]];
+      ASSERT_GE(corner, 0);
+      const std::size_t k = std::size_t(corner) / 3, a = std::size_t(corner) % 3;
+      ASSERT_EQ(std::size_t(m.triangles[k][a]), n);
+      ASSERT_LT(previous, corner) << "in element order";
+      previous = corner;
+      ++listed[corner];
+    }
+  }
   for (int count : listed) ASSERT_EQ(count, 1);
 }
 

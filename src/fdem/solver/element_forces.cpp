@@ -57,12 +57,10 @@ struct ElementView {
   const double* __restrict g10;
   const double* __restrict g11;
   const double* __restrict area0;
-  long ne;  ///< element count: the stride of the corner slots
 
   explicit ElementView(const ElementSet& s)
       : d0(s.d0.data()), d1(s.d1.data()), d2(s.d2.data()), g00(s.g00.data()),
-        g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()),
-        ne(long(s.size())) {}
+        g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
 };
 
 /// Shuffle masks: for each result lane, its index into the lanes of the
@@ -210,16 +208,29 @@ inline EdgeForces<T> edge_forces(const ElementView& s, long k, const KinematicsO
           a * (t.xx * m2x + t.xy * m2y), a * (t.xy * m2x + t.yy * m2y)};
 }
 
-/// Stores the corner forces of elements k.. in their slots (element_set.hpp):
-/// six whole vectors, no gathers or shuffles.
+/// Stores the (x, y) force of corner a of elements k.. in its slots
+/// (element_set.hpp): one unpack and two stores for a group of lanes.
 template <class T>
-inline void store_forces(double* __restrict slots, long ne, long k, const EdgeForces<T>& e) {
-  store(slots + k, -(e.f1x + e.f2x));
-  store(slots + ne + k, -(e.f1y + e.f2y));
-  store(slots + 2 * ne + k, e.f1x);
-  store(slots + 3 * ne + k, e.f1y);
-  store(slots + 4 * ne + k, e.f2x);
-  store(slots + 5 * ne + k, e.f2y);
+inline void store_corner(double* __restrict slots, long k, int a, const T& x, const T& y) {
+  if constexpr (std::is_same_v<T, double>) {
+    double* p = slots + corner_slot(std::size_t(k), std::size_t(a));
+    p[0] = x;
+    p[1] = y;
+  } else {
+    T even, odd;  // x0 y0 x2 y2 ..., x1 y1 x3 y3 ...
+    unpack(x, y, even, odd);
+    double* p = slots + corner_slot(std::size_t(k), std::size_t(a));  // lane 0 of the group
+    store(p, even);
+    store(p + 8, odd);
+  }
+}
+
+/// Stores the corner forces of elements k.. in their slots.
+template <class T>
+inline void store_forces(double* __restrict slots, long k, const EdgeForces<T>& e) {
+  store_corner(slots, k, 0, -(e.f1x + e.f2x), -(e.f1y + e.f2y));
+  store_corner(slots, k, 1, e.f1x, e.f1y);
+  store_corner(slots, k, 2, e.f2x, e.f2y);
 }
 
 /// Corner forces of elements k .. k + lanes - 1, into their slots.
@@ -228,7 +239,7 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
                            const double* __restrict u, const double* __restrict v,
                            double* __restrict slots, LaneSums<T>& sums) {
   const KinematicsOf<T> kin = kinematics<with_damping, T>(s, k, u, v);
-  store_forces(slots, s.ne, k, edge_forces<Law, with_damping>(s, k, kin, c, sums));
+  store_forces(slots, k, edge_forces<Law, with_damping>(s, k, kin, c, sums));
 }
 
 /// Elements [begin, end) of one part: groups in SIMD lanes, the rest one by
@@ -291,20 +302,21 @@ RangeFn range_for_cpu() {
 }
 
 /// Adds to the forces of nodes [begin, end) their corner slots, in the
-/// set's fixed order (element_set.hpp).
+/// set's fixed order (element_set.hpp), one (x, y) pair at a time: each row
+/// of kRowSlots pairs as a tree of sums, the rows in order.
 void sum_corner_forces(const ElementSet& set, long begin, long end, double* __restrict f) {
-  const double* __restrict x = f + set.dofs;
-  const double* __restrict y = x + set.size();
-  const uint32_t* __restrict first = set.node_slot_begin.data();
+  const double* __restrict slots = f + set.dofs;
+  const uint32_t* __restrict rows = set.node_row_begin.data();
   const uint32_t* __restrict slot = set.node_slots.data();
+  static_assert(kRowSlots == 8);
   for (long n = begin; n < end; ++n) {
-    double fx = 0, fy = 0;
-    for (uint32_t i = first[n]; i < first[n + 1]; ++i) {
-      fx += x[slot[i]];
-      fy += y[slot[i]];
+    Pair sum = load<Pair>(f + 2 * n);
+    for (uint32_t r = rows[n]; r < rows[n + 1]; ++r) {
+      const uint32_t* i = slot + kRowSlots * r;
+      const auto at = [&](int j) { return load<Pair>(slots + i[j]); };
+      sum += ((at(0) + at(1)) + (at(2) + at(3))) + ((at(4) + at(5)) + (at(6) + at(7)));
     }
-    f[2 * n] += fx;
-    f[2 * n + 1] += fy;
+    std::memcpy(f + 2 * n, &sum, sizeof sum);
   }
 }
 

@@ -12,12 +12,21 @@ namespace fdem {
 /// Elements in mesh order (which order_spatially made space order: element k
 /// of the set is triangle k of the mesh). The assembly writes each
 /// element's three corner forces to slots of its own, past the nodal forces
-/// in the force array: corner a of element k has its x at slot a 2E + k and
-/// its y at a 2E + E + k (E elements), so a group of elements stores them as
-/// whole vectors. A node pass then sums each node's slots in a fixed order
-/// (its corners by element, then corner). No two elements write to the same
-/// place and every node adds its terms in the same order whatever the
-/// thread count: results are bit-identical for 1 or N threads.
+/// in the force array, and a node pass then sums each node's slots in a
+/// fixed order (its corners by element, then corner). No two elements write
+/// to the same place and every node adds its terms in the same order
+/// whatever the thread count: results are bit-identical for 1 or N threads.
+///
+/// The slots of corner a of the 8 elements of group g = k / 8 are 16
+/// doubles at 16 (3 g + a): the (x, y) pairs of lanes 0, 2, 4, 6, then
+/// those of lanes 1, 3, 5, 7. That is the order in which one unpack of the
+/// lanes' x and y vectors leaves them, so a group stores its corner forces
+/// as two whole vectors per corner, and the node pass reads each (x, y) as
+/// one pair. A node's corners are listed in rows of kRowSlots, the last row
+/// padded with the offset of a pair that stays zero: nearly every node has
+/// one row, so the node pass runs a loop of fixed length with no branch to
+/// mispredict (a loop over each node's own count of corners cost twice as
+/// much, measured).
 struct ElementSet {
   /// Dof indices 2 n of the nodes n0, n1, n2 (CCW): where their x sits in
   /// the interleaved nodal arrays, for the gathers of u and v.
@@ -31,15 +40,26 @@ struct ElementSet {
   /// and then in part order, so it too does not depend on the thread count.
   std::vector<std::size_t> part_begin;  ///< part p spans [part_begin[p], part_begin[p+1])
   std::size_t dofs = 0;                 ///< 2 x node count: the nodal forces come first
-  std::vector<uint32_t> node_slot_begin;  ///< node n's corners are [b[n], b[n+1]) of node_slots
-  std::vector<uint32_t> node_slots;       ///< x slot (a 2E + k) of each corner of each node
+  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1])
+  std::vector<uint32_t> node_slots;      ///< kRowSlots offsets of corner (x, y) pairs per row
 
   std::size_t size() const { return d0.size(); }
   std::size_t part_count() const { return part_begin.size() - 1; }
+  /// Offset in the slots of the pair that pads the rows: it stays zero.
+  std::size_t zero_slot() const { return 48 * ((size() + 7) / 8); }
   /// Length of the force array the assembly writes: the nodal forces, then
-  /// six slots for each element.
-  std::size_t force_size() const { return dofs + 6 * size(); }
+  /// 48 slots for each group of 8 elements and the zero pair.
+  std::size_t force_size() const { return dofs + zero_slot() + 2; }
 };
+
+/// Corners per row of a node's list.
+constexpr std::size_t kRowSlots = 8;
+
+/// Offset in the slots of the (x, y) force of corner a of element k.
+inline uint32_t corner_slot(std::size_t k, std::size_t a) {
+  const std::size_t lane = k % 8;
+  return uint32_t(16 * (3 * (k / 8) + a) + 8 * (lane % 2) + 2 * (lane / 2));
+}
 
 /// The most parts an element set has.
 constexpr std::size_t kMaxParts = 64;
