@@ -205,6 +205,62 @@ TEST(Run, CrackedPlateIsBitIdenticalForOneAndTwoThreadsAndRepeats) {
   }
 }
 
+/// The numbers of a CSV file after its header, row by row.
+std::vector<double> csv_numbers(const std::string& text) {
+  std::vector<double> values;
+  std::istringstream in(text.substr(text.find('\n') + 1));
+  for (std::string cell; std::getline(in, cell, '\n');) {
+    std::istringstream row(cell);
+    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+// The three element loops (generic SSE2, AVX2, AVX-512: FDEM_SIMD) compute
+// the same elements with the same operations; only FMA contraction rounds
+// differently. So sensors.csv and the crack monitor agree to round-off
+// grown over the run: the bound, 1e-9 of the largest value, is 100x the
+// 9.4e-12 measured between the generic and AVX2 loops (docs/performance.md),
+// while a lane mixed up with another would be off by O(1). The summary
+// names the variant, and an unknown one is refused with exit 2.
+TEST(Run, SimdVariantsAgreeToRoundOff) {
+  std::vector<std::string> variants = {"generic"};
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) variants.push_back("avx2");
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512dq"))
+    variants.push_back("avx512");
+  std::vector<std::vector<double>> results;
+  for (const std::string& variant : variants) {
+    const fs::path out = scratch("simd_" + variant);
+    setenv("FDEM_SIMD", variant.c_str(), 1);
+    const Result r = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
+                          out.string() + " --set sensors.0.every=1 --set monitors.every=1" +
+                          " --set output.fields_every=0 --threads 1");
+    unsetenv("FDEM_SIMD");
+    ASSERT_EQ(r.status, 0) << variant << ": " << r.err;
+    const auto s = nlohmann::json::parse(read(out / "summary.json"));
+    EXPECT_EQ(s["performance"]["simd"], variant);
+    ASSERT_GT(s["cracks"]["mid"]["FN_max"].get<double>(), 0.0) << "the faces touch";
+    std::vector<double> values = csv_numbers(read(out / "sensors.csv"));
+    const std::vector<double> crack = csv_numbers(read(out / "crack_mid.csv"));
+    values.insert(values.end(), crack.begin(), crack.end());
+    results.push_back(values);
+  }
+  for (std::size_t v = 1; v < results.size(); ++v) {
+    ASSERT_EQ(results[v].size(), results[0].size()) << variants[v];
+    double largest = 0;
+    for (double x : results[0]) largest = std::max(largest, std::abs(x));
+    for (std::size_t i = 0; i < results[0].size(); ++i)
+      ASSERT_NEAR(results[v][i], results[0][i], 1e-9 * largest) << variants[v] << ", value " << i;
+  }
+  setenv("FDEM_SIMD", "avx1024", 1);
+  const Result bad = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
+                          scratch("simd_bad").string());
+  unsetenv("FDEM_SIMD");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("FDEM_SIMD='avx1024'"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 
 namespace {

@@ -97,6 +97,7 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
   j["performance"] = {
       {"wall_s", r.wall_s},
       {"threads", omp_get_max_threads()},
+      {"simd", sim.simd()},
       {"ns_per_element_step", element_steps > 0 ? 1e9 * p.total() / element_steps : 0.0},
       {"peak_rss_mb", peak_rss_mb()},
       {"phases_s",

@@ -77,6 +77,7 @@ Simulation::Simulation(const Case& c, Mesh mesh)
     : case_(c),
       mesh_(std::move(mesh)),
       elements_(make_element_set(mesh_)),
+      simd_(simd_variant()),
       constants_(elastic_constants(c.material)),
       law_(law_kind(c.material.law)),
       bcs_(c, mesh_),

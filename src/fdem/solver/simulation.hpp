@@ -3,6 +3,7 @@
 /// energy balance (SPEC 1.1).
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fdem/bc/boundary_conditions.hpp"
@@ -92,6 +93,8 @@ class Simulation {
   const ElasticConstants& constants() const { return constants_; }
   LawKind law() const { return law_; }
   const StableStep& stable() const { return stable_; }
+  /// The element loop's instruction set (simd_variant()).
+  const std::string& simd() const { return simd_; }
   double dt() const { return dt_; }
   std::size_t total_steps() const { return total_steps_; }
   /// Index n of the current step (during observers: the step being taken).
@@ -137,6 +140,7 @@ class Simulation {
   Case case_;
   Mesh mesh_;
   ElementSet elements_;
+  std::string simd_;
   ElasticConstants constants_;
   LawKind law_;
   BoundaryConditions bcs_;
