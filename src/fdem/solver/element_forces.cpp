@@ -10,6 +10,7 @@
 #include "fdem/core/error.hpp"
 #include "fdem/core/parallel.hpp"
 #include "fdem/material/element_laws.hpp"
+#include "fdem/solver/corner_forces.hpp"
 
 namespace fdem {
 
@@ -67,8 +68,6 @@ struct ElementView {
 /// two shuffled vectors.
 using LaneIndex = int64_t __attribute__((vector_size(32)));
 using LaneIndex8 = int64_t __attribute__((vector_size(64)));
-/// One node's (x, y): two doubles, one 16-byte load or store.
-using Pair = double __attribute__((vector_size(16)));
 
 /// Even lanes of a and b interleaved (x0, x1, x2, ...) and the odd ones.
 template <class T>
@@ -86,12 +85,12 @@ inline void unpack(const T& a, const T& b, T& even, T& odd) {
 /// side: (x_first, y_first, x_first+2, y_first+2, ...).
 template <class T>
 inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
-  const Pair p0 = load<Pair>(w + i[first]), p1 = load<Pair>(w + i[first + 2]);
+  const XY p0 = load<XY>(w + i[first]), p1 = load<XY>(w + i[first + 2]);
   const auto q = __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
   if constexpr (lanes_of<T> == 4) {
     return q;
   } else {
-    const Pair p2 = load<Pair>(w + i[first + 4]), p3 = load<Pair>(w + i[first + 6]);
+    const XY p2 = load<XY>(w + i[first + 4]), p3 = load<XY>(w + i[first + 6]);
     const auto r = __builtin_shufflevector(p2, p3, 0, 1, 2, 3);
     return __builtin_shufflevector(q, r, 0, 1, 2, 3, 4, 5, 6, 7);
   }
@@ -301,28 +300,15 @@ RangeFn range_for_cpu() {
                              : range_generic<Law, with_damping>;
 }
 
-/// Adds to the forces of nodes [begin, end) their corner slots, in the
-/// set's fixed order (element_set.hpp), one (x, y) pair at a time: each row
-/// of kRowSlots pairs as a tree of sums, the rows in order.
+/// Adds to the forces of nodes [begin, end) their corner slots.
 void sum_corner_forces(const ElementSet& set, long begin, long end, double* __restrict f) {
-  const double* __restrict slots = f + set.dofs;
-  const uint32_t* __restrict rows = set.node_row_begin.data();
-  const uint32_t* __restrict slot = set.node_slots.data();
-  static_assert(kRowSlots == 8);
-  for (long n = begin; n < end; ++n) {
-    Pair sum = load<Pair>(f + 2 * n);
-    for (uint32_t r = rows[n]; r < rows[n + 1]; ++r) {
-      const uint32_t* i = slot + kRowSlots * r;
-      const auto at = [&](int j) { return load<Pair>(slots + i[j]); };
-      sum += ((at(0) + at(1)) + (at(2) + at(3))) + ((at(4) + at(5)) + (at(6) + at(7)));
-    }
-    std::memcpy(f + 2 * n, &sum, sizeof sum);
-  }
+  const double* slots = f + set.dofs;
+  for (long n = begin; n < end; ++n) store_xy(f + 2 * n, load_xy(f + 2 * n) + corner_force(set, slots, n));
 }
 
 template <class Law, bool with_damping>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
-                     const double* v, double* f) {
+                     const double* v, double* f, bool sum_nodes) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, with_damping>();
   const long parts = long(set.part_count()), nodes = long(set.dofs / 2);
@@ -340,12 +326,14 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
     {
       const long threads = omp_get_num_threads(), me = omp_get_thread_num();
       for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
+      if (sum_nodes) {
 #pragma omp barrier
-      sum_corner_forces(set, me * nodes / threads, (me + 1) * nodes / threads, f);
+        sum_corner_forces(set, me * nodes / threads, (me + 1) * nodes / threads, f);
+      }
     }
   } else {
     for (long p = 0; p < parts; ++p) run_part(p);
-    sum_corner_forces(set, 0, nodes, f);
+    if (sum_nodes) sum_corner_forces(set, 0, nodes, f);
   }
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
@@ -368,9 +356,9 @@ double strain_energy(const ElementSet& set, const ElasticConstants& c, const dou
 
 template <class Law>
 ElementPass assemble_law(const ElementSet& s, const ElasticConstants& c, const double* u,
-                         const double* v, double* f, bool with_energy) {
-  ElementPass pass = c.eta > 0 ? assemble<Law, true>(s, c, u, v, f)
-                               : assemble<Law, false>(s, c, u, v, f);
+                         const double* v, double* f, bool with_energy, bool sum_nodes) {
+  ElementPass pass = c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, sum_nodes)
+                               : assemble<Law, false>(s, c, u, v, f, sum_nodes);
   if (with_energy) pass.strain_energy = strain_energy<Law>(s, c, u);
   return pass;
 }
@@ -415,8 +403,16 @@ ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy) {
   return law == LawKind::linear
-             ? assemble_law<LinearLaw>(elements, constants, u, v, f, with_energy)
-             : assemble_law<MunjizaLaw>(elements, constants, u, v, f, with_energy);
+             ? assemble_law<LinearLaw>(elements, constants, u, v, f, with_energy, true)
+             : assemble_law<MunjizaLaw>(elements, constants, u, v, f, with_energy, true);
+}
+
+ElementPass element_corner_forces(LawKind law, const ElementSet& elements,
+                                  const ElasticConstants& constants, const double* u,
+                                  const double* v, double* f, bool with_energy) {
+  return law == LawKind::linear
+             ? assemble_law<LinearLaw>(elements, constants, u, v, f, with_energy, false)
+             : assemble_law<MunjizaLaw>(elements, constants, u, v, f, with_energy, false);
 }
 
 void element_stresses(LawKind law, const ElementSet& elements, const ElasticConstants& constants,

@@ -33,6 +33,13 @@ ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy);
 
+/// As add_element_forces, but leaves the nodal forces alone: the element
+/// forces stay in the corner slots of `f`, for the caller to add with
+/// corner_force() (corner_forces.hpp) on its own pass over the nodes.
+ElementPass element_corner_forces(LawKind law, const ElementSet& elements,
+                                  const ElasticConstants& constants, const double* u,
+                                  const double* v, double* f, bool with_energy);
+
 /// The element loop's instruction set: "avx512", "avx2" or "generic", the
 /// best this CPU offers unless the environment variable FDEM_SIMD names a
 /// lower one (to compare variants). Throws InputError for a FDEM_SIMD that

@@ -7,6 +7,7 @@
 
 #include "fdem/core/error.hpp"
 #include "fdem/core/parallel.hpp"
+#include "fdem/solver/corner_forces.hpp"
 
 namespace fdem {
 
@@ -163,10 +164,12 @@ void Simulation::step() {
   auto clock = Clock::now();
   const double t = time();
 
-  // 1. Internal forces f^n (f is zero here: the previous drift cleared it).
+  // 1. Internal forces f^n (the nodal part of f is zero here: the previous
+  // kick cleared it).
   const bool with_energy = energy_step();
-  const ElementPass pass =
-      add_element_forces(law_, elements_, constants_, u_.data(), v_.data(), f_.data(), with_energy);
+  // The element forces stay in the corner slots of f; the kick adds them.
+  const ElementPass pass = element_corner_forces(law_, elements_, constants_, u_.data(),
+                                                 v_.data(), f_.data(), with_energy);
   if (pass.inverted) report_instability("inverted");
   lap(clock, phases_.elements);
 
@@ -186,7 +189,11 @@ void Simulation::step() {
 
   // 4-5. Kick and drift, then boundary velocities.
   const std::vector<int32_t>& prescribed = bcs_.prescribed_dofs();
-  for (std::size_t k = 0; k < prescribed.size(); ++k) prescribed_force_[k] = f_[prescribed[k]];
+  const double* slots = f_.data() + elements_.dofs;
+  for (std::size_t k = 0; k < prescribed.size(); ++k) {
+    const int32_t d = prescribed[k];
+    prescribed_force_[k] = f_[d] + corner_force(elements_, slots, d / 2)[d % 2];
+  }
   kick_and_drift();
   bcs_.apply_velocities(t + 0.5 * dt_, v_.data());
   for (int32_t d : prescribed) u_next_[d] = u_[d] + dt_ * v_[d];
@@ -205,37 +212,44 @@ void Simulation::run() {
   while (step_ < total_steps_) step();
 }
 
-// Central difference with mass-proportional damping C = alpha M, the damping
-// force taken at the mean velocity (v^{n-1/2} + v^{n+1/2})/2:
-//   m (v^{n+1/2} - v^{n-1/2}) / dt = f^n - alpha m (v^{n+1/2} + v^{n-1/2})/2
-// (Belytschko, Liu & Moran 2000, sec. 6.2.1), then the drift
-//   u^{n+1} = u^n + dt v^{n+1/2}
-// into u_next_, so that the observers still see u^n. One sweep over the
-// dofs does both and clears f for the next step's assembly.
 namespace {
 
-/// The kick and drift of dofs [begin, end); see kick_and_drift().
-void kick_and_drift_range(long begin, long end, double keep, double scale, double dt,
-                          const double* __restrict vp, const double* __restrict im,
+/// The kick and drift of nodes [begin, end); see kick_and_drift(). Each
+/// node's (x, y) is one pair throughout.
+void kick_and_drift_range(const ElementSet& set, long begin, long end, double keep, double scale,
+                          double dt, const double* __restrict vp, const double* __restrict im,
                           const double* __restrict u, double* __restrict f, double* __restrict v,
                           double* __restrict u_next) {
-  for (long d = begin; d < end; ++d) {
-    v[d] = keep * vp[d] + scale * f[d] * im[d];
-    u_next[d] = u[d] + dt * v[d];
-    f[d] = 0.0;
+  const double* slots = f + set.dofs;
+  for (long n = begin; n < end; ++n) {
+    const long d = 2 * n;
+    const XY force = load_xy(f + d) + corner_force(set, slots, n);
+    const XY vel = keep * load_xy(vp + d) + scale * force * load_xy(im + d);
+    store_xy(v + d, vel);
+    store_xy(u_next + d, load_xy(u + d) + dt * vel);
+    store_xy(f + d, XY{});
   }
 }
 
 }  // namespace
 
+// Central difference with mass-proportional damping C = alpha M, the damping
+// force taken at the mean velocity (v^{n-1/2} + v^{n+1/2})/2:
+//   m (v^{n+1/2} - v^{n-1/2}) / dt = f^n - alpha m (v^{n+1/2} + v^{n-1/2})/2
+// (Belytschko, Liu & Moran 2000, sec. 6.2.1), then the drift
+//   u^{n+1} = u^n + dt v^{n+1/2}
+// into u_next_, so that the observers still see u^n. f^n is the nodal part
+// of f (contact, tractions, gravity) plus the element forces in the corner
+// slots. One sweep over the nodes adds those, kicks, drifts and clears f
+// for the next step.
 void Simulation::kick_and_drift() {
   std::swap(v_, v_prev_);  // v_prev_ = v^{n-1/2}
   const double dt = dt_;
   const double a = 0.5 * mass_damping_ * dt;
   const double keep = (1.0 - a) / (1.0 + a), scale = dt / (1.0 + a);
-  parallel_ranges(long(v_.size()), [&](long begin, long end) {
-    kick_and_drift_range(begin, end, keep, scale, dt, v_prev_.data(), inv_mass_.data(), u_.data(),
-                         f_.data(), v_.data(), u_next_.data());
+  parallel_ranges(long(mesh_.node_count()), [&](long begin, long end) {
+    kick_and_drift_range(elements_, begin, end, keep, scale, dt, v_prev_.data(), inv_mass_.data(),
+                         u_.data(), f_.data(), v_.data(), u_next_.data());
   });
 }
 
