@@ -159,8 +159,8 @@ TEST(Mesh, PrintsStatisticsAndWritesVtu) {
 namespace {
 
 // Threads change who computes an element, never the order in which a node
-// receives its forces (colour by colour), so results are bit-identical. The
-// mesh is fine enough (about 15,000 triangles) that each colour is split
+// sums its corner forces, so results are bit-identical. The mesh is fine
+// enough (about 15,000 triangles, 4 parts) that the element pass is split
 // between the threads.
 TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
   std::string csv[2];

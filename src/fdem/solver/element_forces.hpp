@@ -1,6 +1,6 @@
 #pragma once
 /// \file The element-force kernel: internal forces of every CST element,
-/// assembled colour by colour (SPEC 1.2).
+/// into per-corner slots summed node by node (SPEC 1.2).
 #include <string>
 #include <vector>
 
