@@ -148,6 +148,7 @@ inline KinematicsOf<T> kinematics(const ElementView& s, long k, const double* __
 /// Sums that a pass over elements reports.
 struct PassSums {
   double power = 0;
+  double energy = 0;  ///< sum of A0 W, on energy steps
   int inverted = 0;
 };
 
@@ -306,9 +307,20 @@ void sum_corner_forces(const ElementSet& set, long begin, long end, double* __re
   for (long n = begin; n < end; ++n) store_xy(f + 2 * n, load_xy(f + 2 * n) + corner_force(set, slots, n));
 }
 
+/// Sum of A0 W over elements [begin, end) [J/m], evaluated on energy steps
+/// only (scalar: W needs log1p beyond the Taylor range).
+template <class Law>
+double strain_energy(const ElementView& s, long begin, long end, const ElasticConstants& c,
+                     const double* u) {
+  double energy = 0;
+  for (long k = begin; k < end; ++k)
+    energy += s.area0[k] * Law::energy_density(kinematics<false, double>(s, k, u, u), c);
+  return energy;
+}
+
 template <class Law, bool with_damping>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
-                     const double* v, double* f, bool sum_nodes) {
+                     const double* v, double* f, bool with_energy, bool sum_nodes) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, with_damping>();
   const long parts = long(set.part_count()), nodes = long(set.dofs / 2);
@@ -317,7 +329,10 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   // depend on the thread count.
   PassSums part_sums[kMaxParts];
   const auto run_part = [&](long p) {
-    range(s, long(set.part_begin[p]), long(set.part_begin[p + 1]), c, u, v, slots, part_sums[p]);
+    const long begin = long(set.part_begin[p]), end = long(set.part_begin[p + 1]);
+    range(s, begin, end, c, u, v, slots, part_sums[p]);
+    // The strain energy while the part's element data is still in cache.
+    if (with_energy) part_sums[p].energy = strain_energy<Law>(s, begin, end, c, u);
   };
   if (run_parallel(long(set.size()))) {
     // Elements write their own slots only, and nodes their own forces: one
@@ -338,29 +353,17 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
     pass.damping_power += part_sums[p].power;
+    pass.strain_energy += part_sums[p].energy;
     pass.inverted |= part_sums[p].inverted != 0;
   }
   return pass;
 }
 
-/// Sum of A0 W over the elements [J/m], evaluated on energy steps only.
-template <class Law>
-double strain_energy(const ElementSet& set, const ElasticConstants& c, const double* u) {
-  const ElementView s(set);
-  double energy = 0;
-  for (long k = 0; k < long(set.size()); ++k)
-    energy += s.area0[k] *
-              Law::energy_density(kinematics<false, double>(s, k, u, u), c);
-  return energy;
-}
-
 template <class Law>
 ElementPass assemble_law(const ElementSet& s, const ElasticConstants& c, const double* u,
                          const double* v, double* f, bool with_energy, bool sum_nodes) {
-  ElementPass pass = c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, sum_nodes)
-                               : assemble<Law, false>(s, c, u, v, f, sum_nodes);
-  if (with_energy) pass.strain_energy = strain_energy<Law>(s, c, u);
-  return pass;
+  return c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, with_energy, sum_nodes)
+                    : assemble<Law, false>(s, c, u, v, f, with_energy, sum_nodes);
 }
 
 template <class Law>
