@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "fdem/core/thread_team.hpp"
+
 namespace fdem {
 
 namespace {
@@ -219,8 +221,10 @@ NarrowPass NarrowPhase::run(const std::vector<Couple>& couples, const double* u,
     for (long c = 0; c < m; ++c) couple_forces(std::size_t(c), couples[c], u, v, dt);
   } else {
     // Each couple writes only its own slot and its own history entries.
-#pragma omp parallel for schedule(static)
-    for (long c = 0; c < m; ++c) couple_forces(std::size_t(c), couples[c], u, v, dt);
+    step_team().run([&](long me, long threads) {
+      for (long c = me * m / threads; c < (me + 1) * m / threads; ++c)
+        couple_forces(std::size_t(c), couples[c], u, v, dt);
+    });
   }
   for (int32_t n : d_.surface_nodes) {
     node_force[2 * n] = node_force[2 * n + 1] = 0.0;

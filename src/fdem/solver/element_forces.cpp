@@ -1,7 +1,5 @@
 #include "fdem/solver/element_forces.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -335,17 +333,15 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
     if (with_energy) part_sums[p].energy = strain_energy<Law>(s, begin, end, c, u);
   };
   if (run_parallel(long(set.size()))) {
-    // Elements write their own slots only, and nodes their own forces: one
-    // barrier between the two passes is the only synchronisation.
-#pragma omp parallel
-    {
-      const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+    // Elements write their own slots only, and nodes their own forces: the
+    // end of each pass is the only synchronisation.
+    step_team().run([&](long me, long threads) {
       for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
-      if (sum_nodes) {
-#pragma omp barrier
+    });
+    if (sum_nodes)
+      step_team().run([&](long me, long threads) {
         sum_corner_forces(set, me * nodes / threads, (me + 1) * nodes / threads, f);
-      }
-    }
+      });
   } else {
     for (long p = 0; p < parts; ++p) run_part(p);
     if (sum_nodes) sum_corner_forces(set, 0, nodes, f);

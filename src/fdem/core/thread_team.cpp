@@ -1,0 +1,82 @@
+#include "fdem/core/thread_team.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <memory>
+
+namespace fdem {
+
+namespace {
+
+/// Tells the processor that this is a spin-wait loop.
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+/// How long a worker spins before it sleeps: far longer than the serial
+/// parts of a step (a few microseconds), far shorter than a pause a person
+/// would notice in `top`.
+constexpr std::chrono::microseconds kSpin{1000};
+
+}  // namespace
+
+ThreadTeam::ThreadTeam(int size) {
+  for (int member = 1; member < size; ++member) workers_.emplace_back([this, member] { work(member); });
+}
+
+ThreadTeam::~ThreadTeam() {
+  stop_ = true;
+  generation_.fetch_add(1);
+  generation_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void ThreadTeam::start(Call call, const void* body) {
+  call_ = call;
+  body_ = body;
+  running_.store(int(workers_.size()));
+  generation_.fetch_add(1);  // publishes call_ and body_ (sequentially consistent)
+  if (sleeping_.load() > 0) generation_.notify_all();
+}
+
+void ThreadTeam::finish() {
+  while (running_.load(std::memory_order_acquire) > 0) pause();
+}
+
+void ThreadTeam::work(int member) {
+  uint64_t seen = 0;
+  for (;;) {
+    // Wait for the next pass: spin, then sleep.
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    uint64_t now = generation_.load();
+    for (int i = 0; now == seen; ++i, now = generation_.load()) {
+      pause();
+      if ((i & 1023) == 1023 && std::chrono::steady_clock::now() > until) {
+        sleeping_.fetch_add(1);
+        generation_.wait(seen);
+        sleeping_.fetch_sub(1);
+      }
+    }
+    seen = now;
+    if (stop_) return;
+    call_(body_, member, size());
+    running_.fetch_sub(1, std::memory_order_release);
+  }
+}
+
+ThreadTeam& step_team() {
+  static std::unique_ptr<ThreadTeam> team;
+  const int size = omp_get_max_threads();
+  if (!team || team->size() != size) {
+    team.reset();
+    team = std::make_unique<ThreadTeam>(size);
+  }
+  return *team;
+}
+
+}  // namespace fdem
