@@ -45,7 +45,12 @@ void ThreadTeam::start(Call call, const void* body) {
 }
 
 void ThreadTeam::finish() {
-  while (running_.load(std::memory_order_acquire) > 0) pause();
+  for (int i = 1; running_.load(std::memory_order_acquire) > 0; ++i) {
+    pause();
+    // A long wait (some 20 µs): the worker may have lost its core to
+    // another thread (more threads than cores); let it have this one.
+    if (i % 1024 == 0) std::this_thread::yield();
+  }
 }
 
 void ThreadTeam::work(int member) {
@@ -54,9 +59,12 @@ void ThreadTeam::work(int member) {
     // Wait for the next pass: spin, then sleep.
     const auto until = std::chrono::steady_clock::now() + kSpin;
     uint64_t now = generation_.load();
-    for (int i = 0; now == seen; ++i, now = generation_.load()) {
+    for (int i = 1; now == seen; ++i, now = generation_.load()) {
       pause();
-      if ((i & 1023) == 1023 && std::chrono::steady_clock::now() > until) {
+      if (i % 1024 != 0) continue;
+      if (std::chrono::steady_clock::now() < until) {
+        std::this_thread::yield();  // as in finish()
+      } else {
         sleeping_.fetch_add(1);
         generation_.wait(seen);
         sleeping_.fetch_sub(1);

@@ -1,0 +1,56 @@
+// The step loop's thread team (core/thread_team.hpp): every member runs
+// every pass once, with the team's size; the caller sees all of a pass's
+// writes when run() returns; passes in quick succession are never lost,
+// nor is one that comes after the workers have gone to sleep.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "fdem/core/thread_team.hpp"
+
+namespace fdem {
+namespace {
+
+TEST(ThreadTeam, EveryMemberRunsEachPassOnce) {
+  for (int size : {1, 2, 3}) {
+    ThreadTeam team(size);
+    ASSERT_EQ(team.size(), size);
+    std::vector<int> calls(size, 0);
+    for (int pass = 0; pass < 5000; ++pass)
+      team.run([&](int member, int members) {
+        ASSERT_EQ(members, size);
+        ++calls[member];  // each member its own counter
+      });
+    for (int member = 0; member < size; ++member) EXPECT_EQ(calls[member], 5000) << size;
+  }
+}
+
+TEST(ThreadTeam, ThePassIsCompleteWhenRunReturns) {
+  ThreadTeam team(2);
+  std::vector<long> data(1 << 16, 0);
+  for (long pass = 1; pass <= 200; ++pass) {
+    team.run([&](long member, long members) {
+      const long n = long(data.size());
+      for (long i = member * n / members; i < (member + 1) * n / members; ++i) data[i] += i;
+    });
+    // Member 1's half, written on the other thread, is all there.
+    for (long i : {0L, 1L << 15, (1L << 16) - 1}) ASSERT_EQ(data[i], pass * i) << pass;
+  }
+}
+
+TEST(ThreadTeam, APassAfterTheWorkersSleptStillRuns) {
+  ThreadTeam team(2);
+  int ran = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // workers give up spinning
+    team.run([&](int member, int) {
+      if (member == 1) ++ran;
+    });
+    EXPECT_EQ(ran, pass + 1);
+  }
+}
+
+}  // namespace
+}  // namespace fdem
