@@ -187,7 +187,8 @@ void Simulation::step() {
   if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
     for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
 
-  // 4-5. Kick and drift, then boundary velocities.
+  // 4-5. Kick and drift, then boundary velocities; f^n at the prescribed
+  // dofs is kept for their reaction (the kick clears f).
   const std::vector<int32_t>& prescribed = bcs_.prescribed_dofs();
   const double* slots = f_.data() + elements_.dofs;
   for (std::size_t k = 0; k < prescribed.size(); ++k) {
@@ -204,6 +205,7 @@ void Simulation::step() {
   for (StepObserver* o : observers_) o->observe(*this);
   lap(clock, phases_.output);
 
+  // 7. u^{n+1} becomes the displacement.
   std::swap(u_, u_next_);
   ++step_;
 }

@@ -68,6 +68,7 @@ class Simulation {
   ///   2. contact: broad phase when the skin is exceeded, then narrow phase;
   ///   3. external and body forces at t^n;
   ///   4. kick: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping centred),
+  ///      with f^n the nodal forces plus the element forces' corner slots,
   ///      and in the same sweep the drift u^{n+1} = u^n + dt v^{n+1/2},
   ///      kept aside until the observers have run;
   ///   5. boundary velocities: prescribed components take v(t^{n+1/2})
@@ -75,8 +76,8 @@ class Simulation {
   ///   6. energy bookkeeping, then probes and output at t^n;
   ///   7. u^{n+1} becomes the displacement.
   /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
-  /// displacement and synchronised velocity are known at the same time. Throws InstabilityError on NaN, an
-  /// inverted element or runaway energy.
+  /// displacement and synchronised velocity are known at the same time.
+  /// Throws InstabilityError on NaN, an inverted element or runaway energy.
   void step();
 
   /// Runs `total_steps()` steps.
