@@ -71,6 +71,18 @@ std::vector<double> forces(LawKind law, const Mesh& m, const ElasticConstants& c
   return f;
 }
 
+/// A uniform finite strain with every displacement perturbed by up to
+/// 2e-6 m (random, from `seed`): the uniformity broken, so that the nodal
+/// forces are not zero.
+std::vector<double> perturbed_gradient(const Mesh& m, unsigned seed) {
+  const double g[4] = {0.03, 0.01, 0.02, -0.02};
+  std::vector<double> u = uniform_gradient(m, g);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-2e-6, 2e-6);
+  for (double& x : u) x += noise(rng);
+  return u;
+}
+
 bool on_boundary(const Mesh& m, std::size_t n) {
   for (const auto& [name, b] : m.boundaries)
     if (std::binary_search(b.nodes.begin(), b.nodes.end(), int32_t(n))) return true;
@@ -193,11 +205,7 @@ TEST(SmallStrain, MunjizaAndLinearAgree) {
 TEST(EnergyConsistency, MunjizaForcesAreMinusEnergyGradient) {
   const Mesh m = irregular_square();
   const ElasticConstants c = steel_like();
-  const double g[4] = {0.03, 0.01, 0.02, -0.02};
-  std::vector<double> u = uniform_gradient(m, g);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> noise(-2e-6, 2e-6);
-  for (double& x : u) x += noise(rng);  // break uniformity: non-zero nodal forces
+  const std::vector<double> u = perturbed_gradient(m, 3);
   const ElementSet s = make_element_set(m);
   std::vector<double> v(u.size(), 0.0), f(s.force_size(), 0.0), scratch(s.force_size());
   add_element_forces(LawKind::munjiza, s, c, u.data(), v.data(), f.data(), false);
@@ -268,11 +276,7 @@ TEST(ElementSet, EachCornerHasOneSlotUnderItsNode) {
 TEST(ElementSet, PartsGiveTheSameForcesBitForBit) {
   const Mesh m = irregular_square();
   const ElasticConstants c = steel_like();
-  const double g[4] = {0.03, 0.01, 0.02, -0.02};
-  std::vector<double> u = uniform_gradient(m, g);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> noise(-2e-6, 2e-6);
-  for (double& x : u) x += noise(rng);
+  const std::vector<double> u = perturbed_gradient(m, 5);
   const std::vector<double> v(u.size(), 1e-3);
   const ElementSet one = make_element_set(m, 1), four = make_element_set(m, 4);
   std::vector<double> f1(one.force_size(), 0.0), f4(four.force_size(), 0.0);

@@ -6,8 +6,8 @@
 
 namespace fdem {
 
-/// Loops shorter than this run on one thread: below it the parallel
-/// region's start-up costs more than the work.
+/// Loops shorter than this run on one thread: below it handing the work to
+/// the other threads costs more than it saves.
 constexpr long kParallelMin = 4096;
 
 /// Whether a loop of n iterations runs on the step team's threads

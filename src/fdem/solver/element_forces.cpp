@@ -302,7 +302,8 @@ RangeFn range_for_cpu() {
 /// Adds to the forces of nodes [begin, end) their corner slots.
 void sum_corner_forces(const ElementSet& set, long begin, long end, double* __restrict f) {
   const double* slots = f + set.dofs;
-  for (long n = begin; n < end; ++n) store_xy(f + 2 * n, load_xy(f + 2 * n) + corner_force(set, slots, n));
+  for (long n = begin; n < end; ++n)
+    store_xy(f + 2 * n, load_xy(f + 2 * n) + corner_force(set, slots, n));
 }
 
 /// Sum of A0 W over elements [begin, end) [J/m], evaluated on energy steps
@@ -338,14 +339,11 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
     step_team().run([&](long me, long threads) {
       for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
     });
-    if (sum_nodes)
-      step_team().run([&](long me, long threads) {
-        sum_corner_forces(set, me * nodes / threads, (me + 1) * nodes / threads, f);
-      });
   } else {
     for (long p = 0; p < parts; ++p) run_part(p);
-    if (sum_nodes) sum_corner_forces(set, 0, nodes, f);
   }
+  if (sum_nodes)
+    parallel_ranges(nodes, [&](long begin, long end) { sum_corner_forces(set, begin, end, f); });
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
     pass.damping_power += part_sums[p].power;
@@ -360,6 +358,15 @@ ElementPass assemble_law(const ElementSet& s, const ElasticConstants& c, const d
                          const double* v, double* f, bool with_energy, bool sum_nodes) {
   return c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, with_energy, sum_nodes)
                     : assemble<Law, false>(s, c, u, v, f, with_energy, sum_nodes);
+}
+
+/// The pass for the law `law`; with `sum_nodes`, the corner slots are
+/// added to the nodal forces too.
+ElementPass assemble_for(LawKind law, const ElementSet& s, const ElasticConstants& c,
+                         const double* u, const double* v, double* f, bool with_energy,
+                         bool sum_nodes) {
+  return law == LawKind::linear ? assemble_law<LinearLaw>(s, c, u, v, f, with_energy, sum_nodes)
+                                : assemble_law<MunjizaLaw>(s, c, u, v, f, with_energy, sum_nodes);
 }
 
 template <class Law>
@@ -401,17 +408,13 @@ std::string simd_variant() {
 ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy) {
-  return law == LawKind::linear
-             ? assemble_law<LinearLaw>(elements, constants, u, v, f, with_energy, true)
-             : assemble_law<MunjizaLaw>(elements, constants, u, v, f, with_energy, true);
+  return assemble_for(law, elements, constants, u, v, f, with_energy, true);
 }
 
 ElementPass element_corner_forces(LawKind law, const ElementSet& elements,
                                   const ElasticConstants& constants, const double* u,
                                   const double* v, double* f, bool with_energy) {
-  return law == LawKind::linear
-             ? assemble_law<LinearLaw>(elements, constants, u, v, f, with_energy, false)
-             : assemble_law<MunjizaLaw>(elements, constants, u, v, f, with_energy, false);
+  return assemble_for(law, elements, constants, u, v, f, with_energy, false);
 }
 
 void element_stresses(LawKind law, const ElementSet& elements, const ElasticConstants& constants,
