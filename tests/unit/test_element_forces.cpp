@@ -296,10 +296,10 @@ TEST(ElementSet, PartsGiveTheSameForcesBitForBit) {
 
 TEST(ElementSet, PartCountDependsOnTheMeshOnly) {
   EXPECT_EQ(part_count_for(100), 1u);
-  EXPECT_EQ(part_count_for(4095), 1u);
-  EXPECT_EQ(part_count_for(4096), 2u);
-  EXPECT_EQ(part_count_for(12928), 4u);  // the paper's plate
-  EXPECT_EQ(part_count_for(1000000), 64u);
+  EXPECT_EQ(part_count_for(511), 1u);
+  EXPECT_EQ(part_count_for(512), 2u);
+  EXPECT_EQ(part_count_for(12886), 50u);  // the paper's plate
+  EXPECT_EQ(part_count_for(1000000), 256u);
 }
 
 }  // namespace

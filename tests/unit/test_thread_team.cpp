@@ -1,7 +1,8 @@
 // The step loop's thread team (core/thread_team.hpp): every member runs
 // every pass once, with the team's size; the caller sees all of a pass's
 // writes when run() returns; passes in quick succession are never lost,
-// nor is one that comes after the workers have gone to sleep.
+// nor is one that comes after the workers have gone to sleep; a run from
+// inside a pass runs on its caller alone.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -50,6 +51,32 @@ TEST(ThreadTeam, APassAfterTheWorkersSleptStillRuns) {
     });
     EXPECT_EQ(ran, pass + 1);
   }
+}
+
+// A member whose body runs a loop on the same team (the contact's narrow
+// phase inside the element pass) gets the whole inner loop on its own
+// thread, at once: no deadlock, and each inner index once.
+TEST(ThreadTeam, ARunInsideAPassRunsOnTheCallingThread) {
+  ThreadTeam team(2);
+  std::vector<int> inner_calls(2, 0), inner_size(2, 0);
+  for (int pass = 0; pass < 100; ++pass)
+    team.run([&](int member, int) {
+      team.run([&](int inner_member, int size) {
+        EXPECT_EQ(inner_member, 0);
+        ++inner_calls[member];
+        inner_size[member] = size;
+      });
+    });
+  for (int member = 0; member < 2; ++member) {
+    EXPECT_EQ(inner_calls[member], 100) << member;
+    EXPECT_EQ(inner_size[member], 1) << member;
+  }
+  // Outside a pass, the team is whole again.
+  int members = 0;
+  team.run([&](int member, int size) {
+    if (member == 0) members = size;
+  });
+  EXPECT_EQ(members, 2);
 }
 
 }  // namespace

@@ -107,6 +107,7 @@ void Contact::load(BinaryReader& in) {
 
 std::size_t Contact::element_count() const { return impl_->discrete.size(); }
 std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
+bool Contact::fits_one_thread() const { return long(couple_count()) < kCouplesParallelMin; }
 const std::vector<double>& Contact::node_force() const { return impl_->node_force; }
 const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_contact; }
 double Contact::skin() const { return impl_->broad.skin(); }

@@ -45,6 +45,9 @@ class Contact {
   std::size_t element_count() const;
   /// Number of candidate couples in the current list.
   std::size_t couple_count() const;
+  /// Whether the next add_forces() would run on one thread anyway (a short
+  /// couple list), so it can run alongside other work.
+  bool fits_one_thread() const;
   /// Contact force on each node from the last pass (2 per node) [N/m].
   const std::vector<double>& node_force() const;
   /// 1 where a node took part in an active contact in the last pass: the

@@ -16,10 +16,6 @@ constexpr double kRoundoff = 1e-12;
 
 namespace {
 
-/// Couple lists shorter than this run on one thread: below it a parallel
-/// region's start-up and barrier cost more than the work.
-constexpr long kParallelMin = 512;
-
 std::vector<int32_t> target_points(const DiscreteElements& d, int points_per_edge) {
   std::vector<int32_t> points(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) points[i] = d.edge_count(i) * points_per_edge;
@@ -217,7 +213,7 @@ NarrowPass NarrowPhase::run(const std::vector<Couple>& couples, const double* u,
                             double dt, double* node_force, uint8_t* in_contact) {
   element_boxes(d_, reference_, u, 0.0, current_);
   const long m = long(couples.size());
-  if (m < kParallelMin || omp_get_max_threads() == 1) {
+  if (m < kCouplesParallelMin || omp_get_max_threads() == 1) {
     for (long c = 0; c < m; ++c) couple_forces(std::size_t(c), couples[c], u, v, dt);
   } else {
     // Each couple writes only its own slot and its own history entries.

@@ -19,6 +19,10 @@ struct NarrowPass {
   std::size_t active_points = 0;  ///< (target point, contactor) pairs in contact
 };
 
+/// Couple lists shorter than this run on one thread: below it handing the
+/// work to the other threads costs more than it saves.
+constexpr long kCouplesParallelMin = 512;
+
 /// The penalty forces of the candidate couples. Each couple's two
 /// directions are computed into that couple's own slot (in parallel when
 /// there are many couples), then the slots are added to the nodes serially

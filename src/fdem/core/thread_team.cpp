@@ -72,7 +72,9 @@ void ThreadTeam::work(int member) {
     }
     seen = now;
     if (stop_) return;
+    in_pass_ = true;
     call_(body_, member, size());
+    in_pass_ = false;
     running_.fetch_sub(1, std::memory_order_release);
   }
 }

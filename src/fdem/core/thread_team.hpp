@@ -25,15 +25,19 @@ class ThreadTeam {
   int size() const { return int(workers_.size()) + 1; }
 
   /// Runs body(member, size) on every member, the caller as member 0, and
-  /// returns once all have finished. body must not throw.
+  /// returns once all have finished. body must not throw. Called from
+  /// inside a pass (a member's body runs a loop that would itself use the
+  /// team), it runs body(0, 1) on the calling thread alone.
   template <class Body>
   void run(const Body& body) {
-    if (workers_.empty()) {
+    if (workers_.empty() || in_pass_) {
       body(0, 1);
       return;
     }
     start(&call<Body>, &body);
+    in_pass_ = true;
     body(0, size());
+    in_pass_ = false;
     finish();
   }
 
@@ -54,6 +58,7 @@ class ThreadTeam {
   std::atomic<int> running_{0};          ///< workers still in the current pass
   std::atomic<int> sleeping_{0};         ///< workers waiting in the kernel
   bool stop_ = false;
+  inline static thread_local bool in_pass_ = false;  ///< this thread runs a member's body
 };
 
 /// The process's team for the step loop, with omp_get_max_threads()

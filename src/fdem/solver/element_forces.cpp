@@ -240,22 +240,28 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
   store_forces(slots, k, edge_forces<Law, with_damping>(s, k, kin, c, sums));
 }
 
-/// Elements [begin, end) of one part: groups in SIMD lanes, the rest one by
-/// one. Parts start at multiples of 8, so which elements share a group does
-/// not depend on the thread that runs the part: the arithmetic is the same
-/// for any thread count.
+/// The elements of parts [first, last), their sums into sums[p]: in each
+/// part, groups in SIMD lanes, the rest one by one. Parts start at multiples
+/// of 8, so which elements share a group does not depend on the thread that
+/// runs the part: the arithmetic is the same for any thread count. One call
+/// for a thread's whole range, so that the constants are set up once (one
+/// call per part of 256 elements cost 3% more at one thread, measured).
 template <class Law, bool with_damping, class T>
-inline void element_range(const ElementView& s, long begin, long end, const ElasticConstants& c,
-                          const double* __restrict u, const double* __restrict v,
-                          double* __restrict slots, PassSums& sums) {
-  LaneSums<T> lanes;
-  LaneSums<double> rest;
-  long k = begin;
-  for (; k + lanes_of<T> <= end; k += lanes_of<T>)
-    element_forces<Law, with_damping, T>(s, k, c, u, v, slots, lanes);
-  for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, slots, rest);
-  lanes.add_to(sums);
-  rest.add_to(sums);
+inline void element_range(const ElementView& s, const std::size_t* part_begin, long first,
+                          long last, const ElasticConstants& c, const double* __restrict u,
+                          const double* __restrict v, double* __restrict slots,
+                          PassSums* sums) {
+  for (long p = first; p < last; ++p) {
+    LaneSums<T> lanes;
+    LaneSums<double> rest;
+    const long end = long(part_begin[p + 1]);
+    long k = long(part_begin[p]);
+    for (; k + lanes_of<T> <= end; k += lanes_of<T>)
+      element_forces<Law, with_damping, T>(s, k, c, u, v, slots, lanes);
+    for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, slots, rest);
+    lanes.add_to(sums[p]);
+    rest.add_to(sums[p]);
+  }
 }
 
 /// element_range compiled three times, with everything it calls inlined
@@ -266,29 +272,30 @@ inline void element_range(const ElementView& s, long begin, long end, const Elas
 /// process (simd_variant()), so a run is bit-identical for any thread
 /// count; runs with different variants differ in the last bits.
 template <class Law, bool with_damping>
-__attribute__((flatten)) void range_generic(const ElementView& s, long begin, long end,
-                                            const ElasticConstants& c, const double* u,
-                                            const double* v, double* f, PassSums& sums) {
-  element_range<Law, with_damping, Lanes>(s, begin, end, c, u, v, f, sums);
+__attribute__((flatten)) void range_generic(const ElementView& s, const std::size_t* part_begin,
+                                            long first, long last, const ElasticConstants& c,
+                                            const double* u, const double* v, double* f,
+                                            PassSums* sums) {
+  element_range<Law, with_damping, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
 template <class Law, bool with_damping>
-__attribute__((flatten, target("avx2,fma"))) void range_avx2(const ElementView& s, long begin,
-                                                             long end, const ElasticConstants& c,
-                                                             const double* u, const double* v,
-                                                             double* f, PassSums& sums) {
-  element_range<Law, with_damping, Lanes>(s, begin, end, c, u, v, f, sums);
+__attribute__((flatten, target("avx2,fma"))) void range_avx2(
+    const ElementView& s, const std::size_t* part_begin, long first, long last,
+    const ElasticConstants& c, const double* u, const double* v, double* f, PassSums* sums) {
+  element_range<Law, with_damping, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
 template <class Law, bool with_damping>
 __attribute__((flatten, target("avx512f,avx512vl,avx512dq,fma"))) void range_avx512(
-    const ElementView& s, long begin, long end, const ElasticConstants& c, const double* u,
-    const double* v, double* f, PassSums& sums) {
-  element_range<Law, with_damping, Lanes8>(s, begin, end, c, u, v, f, sums);
+    const ElementView& s, const std::size_t* part_begin, long first, long last,
+    const ElasticConstants& c, const double* u, const double* v, double* f, PassSums* sums) {
+  element_range<Law, with_damping, Lanes8>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
-using RangeFn = void (*)(const ElementView&, long, long, const ElasticConstants&, const double*,
-                         const double*, double*, PassSums&);
+using RangeFn = void (*)(const ElementView&, const std::size_t*, long, long,
+                         const ElasticConstants&, const double*, const double*, double*,
+                         PassSums*);
 
 /// The variant that simd_variant() names.
 template <class Law, bool with_damping>
@@ -319,28 +326,38 @@ double strain_energy(const ElementView& s, long begin, long end, const ElasticCo
 
 template <class Law, bool with_damping>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
-                     const double* v, double* f, bool with_energy, bool sum_nodes) {
+                     const double* v, double* f, bool with_energy, bool sum_nodes,
+                     WorkSplit& split, FunctionRef<void()> alongside) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, with_damping>();
   const long parts = long(set.part_count()), nodes = long(set.dofs / 2);
   double* slots = f + set.dofs;
   // Each part's sums, added in part order below: the total, too, does not
-  // depend on the thread count.
+  // depend on the thread count or on which thread took which part.
   PassSums part_sums[kMaxParts];
-  const auto run_part = [&](long p) {
-    const long begin = long(set.part_begin[p]), end = long(set.part_begin[p + 1]);
-    range(s, begin, end, c, u, v, slots, part_sums[p]);
-    // The strain energy while the part's element data is still in cache.
-    if (with_energy) part_sums[p].energy = strain_energy<Law>(s, begin, end, c, u);
+  const std::size_t* part_begin = set.part_begin.data();
+  const auto run_parts = [&](long first, long last) {
+    if (!with_energy) {
+      range(s, part_begin, first, last, c, u, v, slots, part_sums);
+      return;
+    }
+    for (long p = first; p < last; ++p) {
+      range(s, part_begin, p, p + 1, c, u, v, slots, part_sums);
+      // The strain energy while the part's element data is still in cache.
+      part_sums[p].energy =
+          strain_energy<Law>(s, long(part_begin[p]), long(part_begin[p + 1]), c, u);
+    }
   };
+  // Elements write their own slots only, and nodes their own forces: the
+  // end of each pass is the only synchronisation.
   if (run_parallel(long(set.size()))) {
-    // Elements write their own slots only, and nodes their own forces: the
-    // end of each pass is the only synchronisation.
-    step_team().run([&](long me, long threads) {
-      for (long p = me * parts / threads; p < (me + 1) * parts / threads; ++p) run_part(p);
+    split.run([&](long first, long last) {
+      if (first == 0) alongside();  // member 0: the only range that starts at 0
+      run_parts(first, last);
     });
   } else {
-    for (long p = 0; p < parts; ++p) run_part(p);
+    alongside();
+    run_parts(0, parts);
   }
   if (sum_nodes)
     parallel_ranges(nodes, [&](long begin, long end) { sum_corner_forces(set, begin, end, f); });
@@ -355,18 +372,20 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
 
 template <class Law>
 ElementPass assemble_law(const ElementSet& s, const ElasticConstants& c, const double* u,
-                         const double* v, double* f, bool with_energy, bool sum_nodes) {
-  return c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, with_energy, sum_nodes)
-                    : assemble<Law, false>(s, c, u, v, f, with_energy, sum_nodes);
+                         const double* v, double* f, bool with_energy, bool sum_nodes,
+                         WorkSplit& split, FunctionRef<void()> alongside) {
+  return c.eta > 0 ? assemble<Law, true>(s, c, u, v, f, with_energy, sum_nodes, split, alongside)
+                    : assemble<Law, false>(s, c, u, v, f, with_energy, sum_nodes, split, alongside);
 }
 
 /// The pass for the law `law`; with `sum_nodes`, the corner slots are
 /// added to the nodal forces too.
 ElementPass assemble_for(LawKind law, const ElementSet& s, const ElasticConstants& c,
                          const double* u, const double* v, double* f, bool with_energy,
-                         bool sum_nodes) {
-  return law == LawKind::linear ? assemble_law<LinearLaw>(s, c, u, v, f, with_energy, sum_nodes)
-                                : assemble_law<MunjizaLaw>(s, c, u, v, f, with_energy, sum_nodes);
+                         bool sum_nodes, WorkSplit& split, FunctionRef<void()> alongside) {
+  return law == LawKind::linear
+             ? assemble_law<LinearLaw>(s, c, u, v, f, with_energy, sum_nodes, split, alongside)
+             : assemble_law<MunjizaLaw>(s, c, u, v, f, with_energy, sum_nodes, split, alongside);
 }
 
 template <class Law>
@@ -408,13 +427,15 @@ std::string simd_variant() {
 ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy) {
-  return assemble_for(law, elements, constants, u, v, f, with_energy, true);
+  WorkSplit split(long(elements.part_count()));
+  return assemble_for(law, elements, constants, u, v, f, with_energy, true, split, [] {});
 }
 
 ElementPass element_corner_forces(LawKind law, const ElementSet& elements,
                                   const ElasticConstants& constants, const double* u,
-                                  const double* v, double* f, bool with_energy) {
-  return assemble_for(law, elements, constants, u, v, f, with_energy, false);
+                                  const double* v, double* f, bool with_energy,
+                                  WorkSplit& split, FunctionRef<void()> alongside) {
+  return assemble_for(law, elements, constants, u, v, f, with_energy, false, split, alongside);
 }
 
 void element_stresses(LawKind law, const ElementSet& elements, const ElasticConstants& constants,

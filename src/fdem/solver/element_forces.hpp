@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "fdem/core/function_ref.hpp"
+#include "fdem/core/work_split.hpp"
 #include "fdem/material/elastic_constants.hpp"
 #include "fdem/solver/element_set.hpp"
 
@@ -27,18 +29,26 @@ struct ElementPass {
 /// y). `f` has `elements.force_size()` values: the nodal forces in the same
 /// layout, then the corner slots, scratch space that the pass overwrites. n_a
 /// is the length-weighted outward normal of the edge opposite node a,
-/// current for `munjiza`, reference for `linear`. Runs on the OpenMP
-/// threads; the result does not depend on their number. Allocates nothing.
+/// current for `munjiza`, reference for `linear`. Runs on the step team's
+/// threads (the `--threads` option), an even split of the parts; the result
+/// does not depend on their number.
 ElementPass add_element_forces(LawKind law, const ElementSet& elements,
                                const ElasticConstants& constants, const double* u,
                                const double* v, double* f, bool with_energy);
 
 /// As add_element_forces, but leaves the nodal forces alone: the element
 /// forces stay in the corner slots of `f`, for the caller to add with
-/// corner_force() (corner_forces.hpp) on its own pass over the nodes.
+/// corner_force() (corner_forces.hpp) on its own pass over the nodes. The
+/// threads take the parts as `split` (of elements.part_count() units)
+/// says, and it then follows their measured speeds. `alongside` runs on the
+/// first thread before its parts (on one thread: before all parts) and is
+/// timed with them, so that the split balances it too: work that reads u
+/// and v and writes no corner slot, such as the contact forces. Allocates
+/// nothing once `split` has run.
 ElementPass element_corner_forces(LawKind law, const ElementSet& elements,
                                   const ElasticConstants& constants, const double* u,
-                                  const double* v, double* f, bool with_energy);
+                                  const double* v, double* f, bool with_energy,
+                                  WorkSplit& split, FunctionRef<void()> alongside);
 
 /// The element loop's instruction set: "avx512", "avx2" or "generic", the
 /// best this CPU offers unless the environment variable FDEM_SIMD names a

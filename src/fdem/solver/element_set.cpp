@@ -5,9 +5,7 @@
 namespace fdem {
 
 std::size_t part_count_for(std::size_t elements) {
-  std::size_t parts = 1;
-  while (parts < kMaxParts && elements / (2 * parts) >= 2048) parts *= 2;
-  return parts;
+  return std::clamp<std::size_t>(elements / kPartMin, 1, kMaxParts);
 }
 
 ElementSet make_element_set(const Mesh& mesh, std::size_t parts) {

@@ -36,8 +36,9 @@ struct ElementSet {
   std::vector<double> g00, g01, g10, g11;
   std::vector<double> area0;  ///< reference area A0 [m^2]
   /// Fixed chunks of elements, each a multiple of 8 long but the last: the
-  /// threads take whole parts, and the damping power is summed per part
-  /// and then in part order, so it too does not depend on the thread count.
+  /// threads take whole parts, and the damping power and strain energy are
+  /// summed per part and then in part order, so they too do not depend on
+  /// the thread count or on which thread took which part.
   std::vector<std::size_t> part_begin;  ///< part p spans [part_begin[p], part_begin[p+1])
   std::size_t dofs = 0;                 ///< 2 x node count: the nodal forces come first
   std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1])
@@ -61,12 +62,15 @@ inline uint32_t corner_slot(std::size_t k, std::size_t a) {
   return uint32_t(16 * (3 * (k / 8) + a) + 8 * (lane % 2) + 2 * (lane / 2));
 }
 
-/// The most parts an element set has.
-constexpr std::size_t kMaxParts = 64;
+/// The most parts an element set has, and the fewest elements a part has
+/// when there are several. The threads take whole parts, split by their
+/// measured speeds (WorkSplit): 256 elements, about half a microsecond of
+/// one core's work, is the step in which that split can move.
+constexpr std::size_t kMaxParts = 256;
+constexpr std::size_t kPartMin = 256;
 
-/// The number of parts of a mesh of `elements` triangles: the largest power
-/// of two that leaves each part at least 2048 elements, at most kMaxParts
-/// (1 below 4096 elements, 4 for the paper's plate).
+/// The number of parts of a mesh of `elements` triangles: elements /
+/// kPartMin, at least 1 and at most kMaxParts (50 for the paper's plate).
 std::size_t part_count_for(std::size_t elements);
 
 /// Builds the element set of an oriented mesh in `parts` parts (0: as

@@ -78,6 +78,8 @@ Simulation::Simulation(const Case& c, Mesh mesh)
     : case_(c),
       mesh_(std::move(mesh)),
       elements_(make_element_set(mesh_)),
+      element_split_(long(elements_.part_count())),
+      node_split_((long(mesh_.node_count()) + kNodeBlock - 1) / kNodeBlock),
       simd_(simd_variant()),
       constants_(elastic_constants(c.material)),
       law_(law_kind(c.material.law)),
@@ -164,28 +166,33 @@ void Simulation::step() {
   auto clock = Clock::now();
   const double t = time();
 
-  // 1. Internal forces f^n (the nodal part of f is zero here: the previous
-  // kick cleared it).
-  const bool with_energy = energy_step();
-  // The element forces stay in the corner slots of f; the kick adds them.
-  const ElementPass pass = element_corner_forces(law_, elements_, constants_, u_.data(),
-                                                 v_.data(), f_.data(), with_energy);
-  if (pass.inverted) report_instability("inverted");
-  lap(clock, phases_.elements);
-
-  // 2. Contact.
+  // 1-3. Internal forces f^n into the corner slots; contact, external and
+  // body forces into the nodal part of f (zero here: the previous kick
+  // cleared it). The two touch different parts of f and only read u and v,
+  // so the nodal forces run alongside the element pass, on its first
+  // thread, unless the contact is large enough to use the threads itself.
   ContactPass contact;
-  if (contact_) {
-    contact = contact_->add_forces(u_.data(), v_.data(), dt_, f_.data());
-    phases_.contact_detection += contact.detection_s;
-    phases_.contact_forces += contact.forces_s;
-    clock = Clock::now();
-  }
-
-  // 3. External and body forces.
-  bcs_.add_tractions(t, f_.data());
-  if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
-    for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
+  const auto nodal_forces = [&] {
+    if (contact_) contact = contact_->add_forces(u_.data(), v_.data(), dt_, f_.data());
+    bcs_.add_tractions(t, f_.data());
+    if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
+      for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
+  };
+  const bool alongside = !contact_ || contact_->fits_one_thread();
+  if (!alongside) nodal_forces();
+  const bool with_energy = energy_step();
+  const ElementPass pass = element_corner_forces(
+      law_, elements_, constants_, u_.data(), v_.data(), f_.data(), with_energy, element_split_,
+      [&] {
+        if (alongside) nodal_forces();
+      });
+  if (pass.inverted) report_instability("inverted");
+  // The lap so far includes the contact (before or alongside the elements):
+  // its own times are taken out, so that the phases add up to the step.
+  lap(clock, phases_.elements);
+  phases_.elements -= contact.detection_s + contact.forces_s;
+  phases_.contact_detection += contact.detection_s;
+  phases_.contact_forces += contact.forces_s;
 
   // 4-5. Kick and drift, then boundary velocities; f^n at the prescribed
   // dofs is kept for their reaction (the kick clears f).
@@ -249,10 +256,16 @@ void Simulation::kick_and_drift() {
   const double dt = dt_;
   const double a = 0.5 * mass_damping_ * dt;
   const double keep = (1.0 - a) / (1.0 + a), scale = dt / (1.0 + a);
-  parallel_ranges(long(mesh_.node_count()), [&](long begin, long end) {
-    kick_and_drift_range(elements_, begin, end, keep, scale, dt, v_prev_.data(), inv_mass_.data(),
-                         u_.data(), f_.data(), v_.data(), u_next_.data());
-  });
+  const long nodes = long(mesh_.node_count());
+  const auto kick_blocks = [&](long first, long last) {
+    kick_and_drift_range(elements_, first * kNodeBlock, std::min(last * kNodeBlock, nodes), keep,
+                         scale, dt, v_prev_.data(), inv_mass_.data(), u_.data(), f_.data(),
+                         v_.data(), u_next_.data());
+  };
+  if (run_parallel(nodes))
+    node_split_.run(kick_blocks);
+  else
+    kick_blocks(0, node_split_.units());
 }
 
 // Energy increments of step n, by the work identity of the leapfrog:

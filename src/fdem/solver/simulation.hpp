@@ -141,6 +141,10 @@ class Simulation {
   Case case_;
   Mesh mesh_;
   ElementSet elements_;
+  /// Which thread takes which element parts, and which blocks of
+  /// kNodeBlock nodes in the kick: both follow the threads' measured speeds.
+  WorkSplit element_split_, node_split_;
+  static constexpr long kNodeBlock = 64;
   std::string simd_;
   ElasticConstants constants_;
   LawKind law_;
