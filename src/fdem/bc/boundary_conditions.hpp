@@ -34,6 +34,9 @@ class BoundaryConditions {
   /// [W/m].
   double traction_power(double t, const double* v, const double* v_prev) const;
 
+  /// The dofs add_tractions() adds to (a dof may appear more than once).
+  const std::vector<int32_t>& loaded_dofs() const { return loaded_dofs_; }
+
   /// Prescribed degrees of freedom (2 node + component), sorted.
   const std::vector<int32_t>& prescribed_dofs() const { return dofs_; }
 

@@ -105,6 +105,7 @@ void Contact::load(BinaryReader& in) {
   impl_->narrow.load(in, impl_->broad.couples());
 }
 
+const std::vector<int32_t>& Contact::surface_nodes() const { return impl_->discrete.surface_nodes; }
 std::size_t Contact::element_count() const { return impl_->discrete.size(); }
 std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
 bool Contact::fits_one_thread() const { return long(couple_count()) < kCouplesParallelMin; }

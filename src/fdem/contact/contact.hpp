@@ -41,6 +41,9 @@ class Contact {
   /// the result does not depend on the thread count.
   ContactPass add_forces(const double* u, const double* v, double dt, double* f);
 
+  /// The nodes add_forces() adds to: every node of a discrete element,
+  /// sorted.
+  const std::vector<int32_t>& surface_nodes() const;
   /// Number of discrete elements.
   std::size_t element_count() const;
   /// Number of candidate couples in the current list.

@@ -121,6 +121,11 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   v_prev_.assign(dofs, 0.0);
   f_.assign(elements_.force_size(), 0.0);  // the nodal forces, then the corner slots
   prescribed_force_.assign(bcs_.prescribed_dofs().size(), 0.0);
+  loaded_dofs_ = bcs_.loaded_dofs();
+  if (contact_)
+    for (int32_t n : contact_->surface_nodes()) loaded_dofs_.insert(loaded_dofs_.end(), {2 * n, 2 * n + 1});
+  std::sort(loaded_dofs_.begin(), loaded_dofs_.end());
+  loaded_dofs_.erase(std::unique(loaded_dofs_.begin(), loaded_dofs_.end()), loaded_dofs_.end());
   initial_velocities();
 }
 
@@ -167,7 +172,7 @@ void Simulation::step() {
   const double t = time();
 
   // 1-3. Internal forces f^n into the corner slots; contact, external and
-  // body forces into the nodal part of f (zero here: the previous kick
+  // body forces into the nodal part of f (zero here: the previous step
   // cleared it). The two touch different parts of f and only read u and v,
   // so the nodal forces run alongside the element pass, on its first
   // thread, unless the contact is large enough to use the threads itself.
@@ -195,7 +200,8 @@ void Simulation::step() {
   phases_.contact_forces += contact.forces_s;
 
   // 4-5. Kick and drift, then boundary velocities; f^n at the prescribed
-  // dofs is kept for their reaction (the kick clears f).
+  // dofs is kept for their reaction (the nodal forces are cleared after
+  // the kick).
   const std::vector<int32_t>& prescribed = bcs_.prescribed_dofs();
   const double* slots = f_.data() + elements_.dofs;
   for (std::size_t k = 0; k < prescribed.size(); ++k) {
@@ -203,6 +209,7 @@ void Simulation::step() {
     prescribed_force_[k] = f_[d] + corner_force(elements_, slots, d / 2)[d % 2];
   }
   kick_and_drift();
+  clear_nodal_forces();
   bcs_.apply_velocities(t + 0.5 * dt_, v_.data());
   for (int32_t d : prescribed) u_next_[d] = u_[d] + dt_ * v_[d];
 
@@ -236,7 +243,6 @@ void kick_and_drift_range(const ElementSet& set, long begin, long end, double ke
     const XY vel = keep * load_xy(vp + d) + scale * force * load_xy(im + d);
     store_xy(v + d, vel);
     store_xy(u_next + d, load_xy(u + d) + dt * vel);
-    store_xy(f + d, XY{});
   }
 }
 
@@ -249,8 +255,8 @@ void kick_and_drift_range(const ElementSet& set, long begin, long end, double ke
 //   u^{n+1} = u^n + dt v^{n+1/2}
 // into u_next_, so that the observers still see u^n. f^n is the nodal part
 // of f (contact, tractions, gravity) plus the element forces in the corner
-// slots. One sweep over the nodes adds those, kicks, drifts and clears f
-// for the next step.
+// slots. One sweep over the nodes adds those, kicks and drifts.
+// clear_nodal_forces() then zeroes the nodal part of f for the next step.
 void Simulation::kick_and_drift() {
   std::swap(v_, v_prev_);  // v_prev_ = v^{n-1/2}
   const double dt = dt_;
@@ -266,6 +272,17 @@ void Simulation::kick_and_drift() {
     node_split_.run(kick_blocks);
   else
     kick_blocks(0, node_split_.units());
+}
+
+// Only the dofs that contact and tractions load carry a nodal force, so
+// they alone are cleared (a store to every node in the kick cost about 4%
+// of a 1-thread step); with gravity, every dof is loaded.
+void Simulation::clear_nodal_forces() {
+  if (gravity_[0] != 0.0 || gravity_[1] != 0.0) {
+    std::fill(f_.begin(), f_.begin() + long(u_.size()), 0.0);
+    return;
+  }
+  for (int32_t d : loaded_dofs_) f_[d] = 0.0;
 }
 
 // Energy increments of step n, by the work identity of the leapfrog:

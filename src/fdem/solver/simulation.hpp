@@ -135,6 +135,7 @@ class Simulation {
  private:
   void initial_velocities();
   void kick_and_drift();
+  void clear_nodal_forces();
   void account_energy(const ElementPass& pass, const ContactPass& contact);
   [[noreturn]] void report_instability(const char* what) const;
 
@@ -163,6 +164,7 @@ class Simulation {
   std::vector<double> v_prev_;     ///< v^{n-1/2} after the kick [m/s]
   std::vector<double> f_;          ///< f^n [N/m], then the element set's corner slots
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
+  std::vector<int32_t> loaded_dofs_;      ///< the dofs contact and tractions add to, sorted
   double mass_damping_ = 0;        ///< alpha [1/s]
   std::array<double, 2> gravity_{};
 
