@@ -275,8 +275,9 @@ void Simulation::kick_and_drift() {
 }
 
 // Only the dofs that contact and tractions load carry a nodal force, so
-// they alone are cleared (a store to every node in the kick cost about 4%
-// of a 1-thread step); with gravity, every dof is loaded.
+// they alone are cleared: a store to every node in the kick cost 1-4% of a
+// 1-thread step (paired runs: 0.958 and 0.985 without it). With gravity,
+// every dof is loaded.
 void Simulation::clear_nodal_forces() {
   if (gravity_[0] != 0.0 || gravity_[1] != 0.0) {
     std::fill(f_.begin(), f_.begin() + long(u_.size()), 0.0);
