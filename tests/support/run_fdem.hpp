@@ -1,5 +1,6 @@
 #pragma once
 // Running the fdem program from a test, as outside tools do (SPEC 3.1).
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace fdem::test {
 
@@ -40,12 +43,35 @@ inline std::string read(const fs::path& p) {
   return s.str();
 }
 
+/// The scratch folders of this test process. They are removed when the
+/// process ends with every test passed (a whole `make test` left some 110
+/// MB behind otherwise) and kept, for a look, when one failed.
+class ScratchFolders {
+ public:
+  static ScratchFolders& instance() {
+    static ScratchFolders folders;
+    return folders;
+  }
+  void add(const fs::path& d) { folders_.push_back(d); }
+  ~ScratchFolders() {
+    // GoogleTest's UnitTest lives to the end of the process.
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ignored;
+    for (const fs::path& d : folders_) fs::remove_all(d, ignored);
+  }
+
+ private:
+  ScratchFolders() = default;
+  std::vector<fs::path> folders_;
+};
+
 /// An empty scratch folder path in the temporary directory (not created),
 /// unique to this test process, so that test runs of two checkouts at once
-/// never share one.
+/// never share one. Removed at the end if every test passed.
 inline fs::path scratch_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
+  ScratchFolders::instance().add(d);
   return d;
 }
 
