@@ -113,8 +113,8 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   total_steps_ = std::size_t(std::ceil(c.time.duration / dt_ - 1e-9));
 
   const std::size_t dofs = 2 * mesh_.node_count();
-  inv_mass_.resize(dofs);
-  for (std::size_t d = 0; d < dofs; ++d) inv_mass_[d] = 1.0 / mass_[d / 2];
+  inv_mass_.resize(mesh_.node_count());
+  for (std::size_t n = 0; n < mesh_.node_count(); ++n) inv_mass_[n] = 1.0 / mass_[n];
   u_.assign(dofs, 0.0);
   u_next_.assign(dofs, 0.0);
   v_.assign(dofs, 0.0);
@@ -231,16 +231,16 @@ void Simulation::run() {
 namespace {
 
 /// The kick and drift of nodes [begin, end); see kick_and_drift(). Each
-/// node's (x, y) is one pair throughout.
+/// node's (x, y) is one pair throughout; im is 1/m per node.
 void kick_and_drift_range(const ElementSet& set, long begin, long end, double keep, double scale,
                           double dt, const double* __restrict vp, const double* __restrict im,
-                          const double* __restrict u, double* __restrict f, double* __restrict v,
-                          double* __restrict u_next) {
+                          const double* __restrict u, const double* __restrict f,
+                          double* __restrict v, double* __restrict u_next) {
   const double* slots = f + set.dofs;
   for (long n = begin; n < end; ++n) {
     const long d = 2 * n;
     const XY force = load_xy(f + d) + corner_force(set, slots, n);
-    const XY vel = keep * load_xy(vp + d) + scale * force * load_xy(im + d);
+    const XY vel = keep * load_xy(vp + d) + scale * force * im[n];
     store_xy(v + d, vel);
     store_xy(u_next + d, load_xy(u + d) + dt * vel);
   }

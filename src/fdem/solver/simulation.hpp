@@ -157,7 +157,7 @@ class Simulation {
   std::size_t step_ = 0;
 
   std::vector<double> mass_;       ///< lumped mass per node [kg/m]
-  std::vector<double> inv_mass_;   ///< 1/m per dof
+  std::vector<double> inv_mass_;   ///< 1/m per node
   std::vector<double> u_;          ///< u^n [m]
   std::vector<double> u_next_;     ///< u^{n+1} once the step has drifted [m]
   std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
