@@ -5,7 +5,9 @@
 // inside a pass runs on its caller alone.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -72,6 +74,25 @@ TEST(ThreadTeam, ARunInsideAPassRunsOnTheCallingThread) {
     EXPECT_EQ(inner_size[member], 1) << member;
   }
   // Outside a pass, the team is whole again.
+  int members = 0;
+  team.run([&](int member, int size) {
+    if (member == 0) members = size;
+  });
+  EXPECT_EQ(members, 2);
+}
+
+// An exception on the calling member leaves run() only once the workers
+// have finished their part, and the team works as before afterwards.
+TEST(ThreadTeam, AnExceptionOnTheCallerWaitsForTheWorkers) {
+  ThreadTeam team(2);
+  std::atomic<int> worker_done{0};
+  EXPECT_THROW(team.run([&](int member, int) {
+    if (member == 0) throw std::runtime_error("caller");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    worker_done = 1;
+  }),
+               std::runtime_error);
+  EXPECT_EQ(worker_done.load(), 1);
   int members = 0;
   team.run([&](int member, int size) {
     if (member == 0) members = size;

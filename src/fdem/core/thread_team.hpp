@@ -25,9 +25,11 @@ class ThreadTeam {
   int size() const { return int(workers_.size()) + 1; }
 
   /// Runs body(member, size) on every member, the caller as member 0, and
-  /// returns once all have finished. body must not throw. Called from
-  /// inside a pass (a member's body runs a loop that would itself use the
-  /// team), it runs body(0, 1) on the calling thread alone.
+  /// returns once all have finished. body must not throw on a worker (the
+  /// process would end); on member 0 an exception (such as bad_alloc in
+  /// work run alongside) leaves run() after the workers have finished.
+  /// Called from inside a pass (a member's body runs a loop that would
+  /// itself use the team), it runs body(0, 1) on the calling thread alone.
   template <class Body>
   void run(const Body& body) {
     if (workers_.empty() || in_pass_) {
@@ -36,7 +38,13 @@ class ThreadTeam {
     }
     start(&call<Body>, &body);
     in_pass_ = true;
-    body(0, size());
+    try {
+      body(0, size());
+    } catch (...) {
+      in_pass_ = false;
+      finish();
+      throw;
+    }
     in_pass_ = false;
     finish();
   }
