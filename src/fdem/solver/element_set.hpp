@@ -64,7 +64,7 @@ inline uint32_t corner_slot(std::size_t k, std::size_t a) {
 
 /// The most parts an element set has, and the fewest elements a part has
 /// when there are several. The threads take whole parts, split by their
-/// measured speeds (WorkSplit): 256 elements, about half a microsecond of
+/// measured speeds (WorkSplit): 256 elements, about a microsecond of
 /// one core's work, is the step in which that split can move.
 constexpr std::size_t kMaxParts = 256;
 constexpr std::size_t kPartMin = 256;
