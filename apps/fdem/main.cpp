@@ -77,7 +77,9 @@ int main(int argc, char** argv) {
       ->excludes(run_case_option)
       ->excludes(run_output)
       ->excludes(run_set);
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+  run->add_option("--threads", threads,
+                  "threads of the step loop (default: all processors; more than the "
+                  "processors slows the run, with a warning)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "no progress line");
 

@@ -1,6 +1,7 @@
 // The fdem program as outside tools meet it (SPEC 3): exit statuses,
 // messages that name the key, and the output folder.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -160,7 +161,7 @@ namespace {
 
 // Threads change who computes an element, never the order in which a node
 // sums its corner forces, so results are bit-identical. The mesh is fine
-// enough (about 15,000 triangles, 4 parts) that the element pass is split
+// enough (about 15,000 triangles, 58 parts) that the element pass is split
 // between the threads.
 TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
   std::string csv[2];
@@ -203,6 +204,31 @@ TEST(Run, CrackedPlateIsBitIdenticalForOneAndTwoThreadsAndRepeats) {
     EXPECT_EQ(sensors[0], sensors[i]) << "run " << i;
     EXPECT_EQ(crack[0], crack[i]) << "run " << i;
   }
+}
+
+// More threads than processors: a warning that names the option, a run
+// that still finishes, and the same bits as one thread (three or more
+// threads share the parts and node blocks differently from two).
+TEST(Run, MoreThreadsThanProcessorsWarnsAndGivesTheSameBits) {
+  cpu_set_t set;
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  const int processors = CPU_COUNT(&set);
+  std::string sensors[2], crack[2];
+  for (int i = 0; i < 2; ++i) {
+    const int threads = i == 0 ? 1 : processors + 1;
+    const fs::path out = scratch("oversubscribed" + std::to_string(i));
+    const Result r = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
+                          out.string() + " --set geometry.mesh_size=0.1e-3" +
+                          " --set sensors.0.every=1 --set monitors.every=1" +
+                          " --set output.fields_every=0 --threads " + std::to_string(threads));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning: --threads") != std::string::npos, i == 1) << r.err;
+    sensors[i] = read(out / "sensors.csv");
+    crack[i] = read(out / "crack_mid.csv");
+  }
+  EXPECT_GT(crack[0].size(), 10000u);
+  EXPECT_EQ(sensors[0], sensors[1]);
+  EXPECT_EQ(crack[0], crack[1]);
 }
 
 /// The numbers of a CSV file after its header, row by row.

@@ -1,8 +1,10 @@
 #include "fdem/solver/run_case.hpp"
 
 #include <omp.h>
+#include <sched.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -30,6 +32,14 @@
 namespace fdem {
 
 namespace {
+
+/// The processors this process may run on (its affinity mask, as taskset
+/// and cpusets set it), at least 1.
+int processors_available() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+  return std::max(CPU_COUNT(&set), 1);
+}
 
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
@@ -309,6 +319,13 @@ Case read_resume_case(const std::string& output_dir, std::string* resolved) {
 
 int run_case(const Case& c, const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (o.threads > processors_available())
+    std::fprintf(stderr,
+                 "fdem: warning: --threads %d is more than the %d processors this process may "
+                 "use; the threads of the step loop wait for each other by spinning, so the "
+                 "extra ones slow the run down (4 threads on 2 processors: about twice the time "
+                 "of 1)\n",
+                 o.threads, processors_available());
   RunState r;
   r.outputs_started = !o.resume;
   try {
