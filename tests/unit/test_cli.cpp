@@ -179,6 +179,15 @@ TEST(Run, OneAndTwoThreadsGiveBitIdenticalSensors) {
   EXPECT_EQ(csv[0], csv[1]);
 }
 
+/// small_cracked.toml on a mesh of about 12,800 triangles, every sample
+/// written, into `out` on `threads` threads.
+Result run_fine_cracked(const fs::path& out, int threads) {
+  return fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
+              out.string() + " --set geometry.mesh_size=0.1e-3" +
+              " --set sensors.0.every=1 --set monitors.every=1" +
+              " --set output.fields_every=0 --threads " + std::to_string(threads));
+}
+
 // The same promise with contact: a closed crack that the wave presses, on a
 // mesh fine enough (about 12,800 triangles) that the element pass is split
 // between the threads. Runs 1 and 3 repeat run 2's input on one thread, so
@@ -188,10 +197,7 @@ TEST(Run, CrackedPlateIsBitIdenticalForOneAndTwoThreadsAndRepeats) {
   const int threads[3] = {1, 2, 1};
   for (int i = 0; i < 3; ++i) {
     const fs::path out = scratch("cracked_threads" + std::to_string(i));
-    const Result r = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
-                          out.string() + " --set geometry.mesh_size=0.1e-3" +
-                          " --set sensors.0.every=1 --set monitors.every=1" +
-                          " --set output.fields_every=0 --threads " + std::to_string(threads[i]));
+    const Result r = run_fine_cracked(out, threads[i]);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto s = nlohmann::json::parse(read(out / "summary.json"));
     ASSERT_GT(s["mesh"]["elements"].get<int>(), 12000);
@@ -217,10 +223,7 @@ TEST(Run, MoreThreadsThanProcessorsWarnsAndGivesTheSameBits) {
   for (int i = 0; i < 2; ++i) {
     const int threads = i == 0 ? 1 : processors + 1;
     const fs::path out = scratch("oversubscribed" + std::to_string(i));
-    const Result r = fdem("run " + std::string(FDEM_TEST_DATA) + "/small_cracked.toml --quiet -o " +
-                          out.string() + " --set geometry.mesh_size=0.1e-3" +
-                          " --set sensors.0.every=1 --set monitors.every=1" +
-                          " --set output.fields_every=0 --threads " + std::to_string(threads));
+    const Result r = run_fine_cracked(out, threads);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("warning: --threads") != std::string::npos, i == 1) << r.err;
     sensors[i] = read(out / "sensors.csv");
