@@ -27,8 +27,8 @@ class WorkSplit {
   long units() const { return units_; }
 
   /// Runs body(begin, end) on every member of the step team over its range
-  /// of units, then rebalances; on one thread, body(0, units()). body must
-  /// not throw.
+  /// of units, then rebalances; on one thread, body(0, units()). body may
+  /// throw on member 0 only (ThreadTeam::run).
   template <class Body>
   void run(const Body& body) {
     ThreadTeam& team = step_team();

@@ -319,13 +319,13 @@ Case read_resume_case(const std::string& output_dir, std::string* resolved) {
 
 int run_case(const Case& c, const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  if (o.threads > processors_available())
+  if (const int processors = processors_available(); o.threads > processors)
     std::fprintf(stderr,
                  "fdem: warning: --threads %d is more than the %d processors this process may "
                  "use; the threads of the step loop wait for each other by spinning, so the "
                  "extra ones slow the run down (4 threads on 2 processors: about twice the time "
                  "of 1)\n",
-                 o.threads, processors_available());
+                 o.threads, processors);
   RunState r;
   r.outputs_started = !o.resume;
   try {

@@ -123,7 +123,8 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   prescribed_force_.assign(bcs_.prescribed_dofs().size(), 0.0);
   loaded_dofs_ = bcs_.loaded_dofs();
   if (contact_)
-    for (int32_t n : contact_->surface_nodes()) loaded_dofs_.insert(loaded_dofs_.end(), {2 * n, 2 * n + 1});
+    for (int32_t n : contact_->surface_nodes())
+      loaded_dofs_.insert(loaded_dofs_.end(), {2 * n, 2 * n + 1});
   std::sort(loaded_dofs_.begin(), loaded_dofs_.end());
   loaded_dofs_.erase(std::unique(loaded_dofs_.begin(), loaded_dofs_.end()), loaded_dofs_.end());
   initial_velocities();
