@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <immintrin.h>
 
 #include "fdem/core/error.hpp"
 #include "fdem/core/parallel.hpp"
@@ -84,14 +85,20 @@ inline void unpack(const T& a, const T& b, T& even, T& odd) {
 template <class T>
 inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
   const XY p0 = load<XY>(w + i[first]), p1 = load<XY>(w + i[first + 2]);
-  const auto q = __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
-  if constexpr (lanes_of<T> == 4) {
-    return q;
-  } else {
-    const XY p2 = load<XY>(w + i[first + 4]), p3 = load<XY>(w + i[first + 6]);
-    const auto r = __builtin_shufflevector(p2, p3, 0, 1, 2, 3);
-    return __builtin_shufflevector(q, r, 0, 1, 2, 3, 4, 5, 6, 7);
-  }
+  return __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
+}
+
+/// The eight-lane pairs: one load and three inserts from memory, four
+/// instructions. Written with __builtin_shufflevector, GCC 12 made nine of
+/// them (four loads, three shuffles and two register moves).
+template <>
+__attribute__((target("avx512f,avx512dq"))) inline Lanes8 pairs<Lanes8>(
+    const double* __restrict w, const uint32_t* i, int first) {
+  __m512d q = _mm512_castpd128_pd512(_mm_loadu_pd(w + i[first]));
+  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 2]), 1);
+  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 4]), 2);
+  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 6]), 3);
+  return Lanes8(q);
 }
 
 /// The x and y of one corner node of each lane: w[i[l]] and w[i[l] + 1].
