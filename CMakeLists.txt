@@ -50,6 +50,10 @@ target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusp
 # -Wno-psabi: the SIMD lanes of the element kernel never cross a library
 # boundary, so GCC's note on the AVX calling convention does not apply.
 target_compile_options(fdem_lib PUBLIC -Wall -Wextra -Wno-psabi $<$<CONFIG:Release>:-O3>)
+# The kick's AVX-512 path gives the bits of its scalar path only if neither
+# contracts a * b + c to one FMA.
+set_source_files_properties(src/fdem/solver/kick_drift.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 if(FDEM_NATIVE)
   target_compile_options(fdem_lib PUBLIC -march=native)
 endif()

@@ -41,11 +41,13 @@ ElementSet make_element_set(const Mesh& mesh, std::size_t parts) {
     s.area0[k] = 0.5 * det;
   }
   // Each node's corners by element, then corner (the order of its sum), in
-  // rows of kRowSlots padded with the zero pair.
+  // rows of kRowSlots padded with the zero pair; a node of no element has
+  // one row of the zero pair, so that every node has at least one.
   s.node_row_begin.assign(nn + 1, 0);
   for (std::size_t n = 0; n < nn; ++n)
     s.node_row_begin[n + 1] =
-        s.node_row_begin[n] + uint32_t((corners[n + 1] + kRowSlots - 1) / kRowSlots);
+        s.node_row_begin[n] +
+        uint32_t(std::max<std::size_t>(1, (corners[n + 1] + kRowSlots - 1) / kRowSlots));
   s.node_slots.assign(kRowSlots * s.node_row_begin[nn], uint32_t(s.zero_slot()));
   std::vector<uint32_t> next(nn);
   for (std::size_t n = 0; n < nn; ++n) next[n] = uint32_t(kRowSlots * s.node_row_begin[n]);

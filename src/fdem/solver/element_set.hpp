@@ -41,7 +41,7 @@ struct ElementSet {
   /// the thread count or on which thread took which part.
   std::vector<std::size_t> part_begin;  ///< part p spans [part_begin[p], part_begin[p+1])
   std::size_t dofs = 0;                 ///< 2 x node count: the nodal forces come first
-  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1])
+  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1]), at least one
   std::vector<uint32_t> node_slots;      ///< kRowSlots offsets of corner (x, y) pairs per row
 
   std::size_t size() const { return d0.size(); }

@@ -8,6 +8,7 @@
 #include "fdem/core/error.hpp"
 #include "fdem/core/parallel.hpp"
 #include "fdem/solver/corner_forces.hpp"
+#include "fdem/solver/kick_drift.hpp"
 
 namespace fdem {
 
@@ -229,26 +230,6 @@ void Simulation::run() {
   while (step_ < total_steps_) step();
 }
 
-namespace {
-
-/// The kick and drift of nodes [begin, end); see kick_and_drift(). Each
-/// node's (x, y) is one pair throughout; im is 1/m per node.
-void kick_and_drift_range(const ElementSet& set, long begin, long end, double keep, double scale,
-                          double dt, const double* __restrict vp, const double* __restrict im,
-                          const double* __restrict u, const double* __restrict f,
-                          double* __restrict v, double* __restrict u_next) {
-  const double* slots = f + set.dofs;
-  for (long n = begin; n < end; ++n) {
-    const long d = 2 * n;
-    const XY force = load_xy(f + d) + corner_force(set, slots, n);
-    const XY vel = keep * load_xy(vp + d) + scale * force * im[n];
-    store_xy(v + d, vel);
-    store_xy(u_next + d, load_xy(u + d) + dt * vel);
-  }
-}
-
-}  // namespace
-
 // Central difference with mass-proportional damping C = alpha M, the damping
 // force taken at the mean velocity (v^{n-1/2} + v^{n+1/2})/2:
 //   m (v^{n+1/2} - v^{n-1/2}) / dt = f^n - alpha m (v^{n+1/2} + v^{n-1/2})/2
@@ -262,12 +243,21 @@ void Simulation::kick_and_drift() {
   std::swap(v_, v_prev_);  // v_prev_ = v^{n-1/2}
   const double dt = dt_;
   const double a = 0.5 * mass_damping_ * dt;
-  const double keep = (1.0 - a) / (1.0 + a), scale = dt / (1.0 + a);
   const long nodes = long(mesh_.node_count());
+  const bool wide = simd_ == "avx512";
+  KickDrift k;
+  k.keep = (1.0 - a) / (1.0 + a);
+  k.scale = dt / (1.0 + a);
+  k.dt = dt;
+  k.vp = v_prev_.data();
+  k.inv_mass = inv_mass_.data();
+  k.u = u_.data();
+  k.f = f_.data();
+  k.v = v_.data();
+  k.u_next = u_next_.data();
   const auto kick_blocks = [&](long first, long last) {
-    kick_and_drift_range(elements_, first * kNodeBlock, std::min(last * kNodeBlock, nodes), keep,
-                         scale, dt, v_prev_.data(), inv_mass_.data(), u_.data(), f_.data(),
-                         v_.data(), u_next_.data());
+    kick_and_drift_nodes(elements_, k, first * kNodeBlock, std::min(last * kNodeBlock, nodes),
+                         wide);
   };
   if (run_parallel(nodes))
     node_split_.run(kick_blocks);
