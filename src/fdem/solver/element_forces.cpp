@@ -88,16 +88,18 @@ inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
   return __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
 }
 
-/// The eight-lane pairs: one load and three inserts from memory, four
-/// instructions. Written with __builtin_shufflevector, GCC 12 made nine of
-/// them (four loads, three shuffles and two register moves).
+/// The eight-lane pairs: one broadcast load and three masked broadcast
+/// loads, four instructions. Written with __builtin_shufflevector, GCC 12
+/// made nine of them (four loads, three shuffles and two register moves);
+/// three inserts from memory instead of the masked broadcasts measured the
+/// same within 2-3%.
 template <>
 __attribute__((target("avx512f,avx512dq"))) inline Lanes8 pairs<Lanes8>(
     const double* __restrict w, const uint32_t* i, int first) {
-  __m512d q = _mm512_castpd128_pd512(_mm_loadu_pd(w + i[first]));
-  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 2]), 1);
-  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 4]), 2);
-  q = _mm512_insertf64x2(q, _mm_loadu_pd(w + i[first + 6]), 3);
+  __m512d q = _mm512_broadcast_f64x2(_mm_loadu_pd(w + i[first]));
+  q = _mm512_mask_broadcast_f64x2(q, 0x0c, _mm_loadu_pd(w + i[first + 2]));
+  q = _mm512_mask_broadcast_f64x2(q, 0x30, _mm_loadu_pd(w + i[first + 4]));
+  q = _mm512_mask_broadcast_f64x2(q, 0xc0, _mm_loadu_pd(w + i[first + 6]));
   return Lanes8(q);
 }
 
@@ -121,31 +123,49 @@ inline void store(double* p, const T& x) {
   std::memcpy(p, &x, sizeof x);
 }
 
+/// The edges [w1 - w0, w2 - w0] of elements k.. (one per lane) for one
+/// nodal field w, x and y apart. For lanes, the differences are taken on the
+/// (x, y) pairs as loaded (even lanes, odd lanes), then unpacked: four
+/// unpacks for the two edges instead of six for the three corners, and the
+/// same bits, a difference per lane being the same in either order.
+template <class T>
+struct Edges {
+  T e1x, e1y, e2x, e2y;
+};
+
+template <class T>
+inline Edges<T> edges(const double* __restrict w, const uint32_t* const corner[3]) {
+  Edges<T> e;
+  if constexpr (std::is_same_v<T, double>) {
+    T x[3], y[3];
+    for (int a = 0; a < 3; ++a) gather_xy(w, corner[a], x[a], y[a]);
+    e = {x[1] - x[0], y[1] - y[0], x[2] - x[0], y[2] - y[0]};
+  } else {
+    const T even0 = pairs<T>(w, corner[0], 0), odd0 = pairs<T>(w, corner[0], 1);
+    unpack(pairs<T>(w, corner[1], 0) - even0, pairs<T>(w, corner[1], 1) - odd0, e.e1x, e.e1y);
+    unpack(pairs<T>(w, corner[2], 0) - even0, pairs<T>(w, corner[2], 1) - odd0, e.e2x, e.e2y);
+  }
+  return e;
+}
+
 /// H and dF/dt of elements k.. (one per lane): [w1 - w0, w2 - w0] F0^{-1}
-/// for w = u, v. Each corner's u and v are gathered together, so that its
-/// indices are read once and then done with (keeping all of them at once
-/// spills registers). Without velocity, dF/dt is left zero (nothing reads
-/// it).
+/// for w = u, v. Without velocity, dF/dt is left zero (nothing reads it).
 template <bool with_velocity, class T>
 inline KinematicsOf<T> kinematics(const ElementView& s, long k, const double* __restrict u,
                                   const double* __restrict v) {
-  const uint32_t* corner[3] = {s.d0 + k, s.d1 + k, s.d2 + k};
-  T ux[3], uy[3], vx[3]{}, vy[3]{};
-  for (int a = 0; a < 3; ++a) {
-    gather_xy(u, corner[a], ux[a], uy[a]);
-    if constexpr (with_velocity) gather_xy(v, corner[a], vx[a], vy[a]);
-  }
-  const T a1x = ux[1] - ux[0], a1y = uy[1] - uy[0], a2x = ux[2] - ux[0], a2y = uy[2] - uy[0];
+  const uint32_t* const corner[3] = {s.d0 + k, s.d1 + k, s.d2 + k};
+  const Edges<T> a = edges<T>(u, corner);
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
   const T g10 = load<T>(s.g10 + k), g11 = load<T>(s.g11 + k);
-  KinematicsOf<T> kin{a1x * g00 + a2x * g10, a1x * g01 + a2x * g11, a1y * g00 + a2y * g10,
-                      a1y * g01 + a2y * g11, T{}, T{}, T{}, T{}};
+  KinematicsOf<T> kin{a.e1x * g00 + a.e2x * g10, a.e1x * g01 + a.e2x * g11,
+                      a.e1y * g00 + a.e2y * g10, a.e1y * g01 + a.e2y * g11,
+                      T{}, T{}, T{}, T{}};
   if constexpr (with_velocity) {
-    const T b1x = vx[1] - vx[0], b1y = vy[1] - vy[0], b2x = vx[2] - vx[0], b2y = vy[2] - vy[0];
-    kin.d00 = b1x * g00 + b2x * g10;
-    kin.d01 = b1x * g01 + b2x * g11;
-    kin.d10 = b1y * g00 + b2y * g10;
-    kin.d11 = b1y * g01 + b2y * g11;
+    const Edges<T> b = edges<T>(v, corner);
+    kin.d00 = b.e1x * g00 + b.e2x * g10;
+    kin.d01 = b.e1x * g01 + b.e2x * g11;
+    kin.d10 = b.e1y * g00 + b.e2y * g10;
+    kin.d11 = b.e1y * g01 + b.e2y * g11;
   }
   return kin;
 }
