@@ -114,6 +114,10 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   total_steps_ = std::size_t(std::ceil(c.time.duration / dt_ - 1e-9));
 
   const std::size_t dofs = 2 * mesh_.node_count();
+  block_kinetic_.assign(std::size_t(node_split_.units()), 0.0);
+  for (int32_t d : bcs_.prescribed_dofs()) prescribed_blocks_.push_back(d / 2 / kNodeBlock);
+  prescribed_blocks_.erase(std::unique(prescribed_blocks_.begin(), prescribed_blocks_.end()),
+                           prescribed_blocks_.end());
   inv_mass_.resize(mesh_.node_count());
   for (std::size_t n = 0; n < mesh_.node_count(); ++n) inv_mass_[n] = 1.0 / mass_[n];
   u_.assign(dofs, 0.0);
@@ -255,14 +259,39 @@ void Simulation::kick_and_drift() {
   k.f = f_.data();
   k.v = v_.data();
   k.u_next = u_next_.data();
+  const bool with_energy = energy_step();
   const auto kick_blocks = [&](long first, long last) {
-    kick_and_drift_nodes(elements_, k, first * kNodeBlock, std::min(last * kNodeBlock, nodes),
-                         wide);
+    if (!with_energy) {
+      kick_and_drift_nodes(elements_, k, first * kNodeBlock, std::min(last * kNodeBlock, nodes),
+                           wide);
+      return;
+    }
+    // On energy steps, each block's kinetic energy right after its kick,
+    // while its velocities are in cache and on the threads.
+    for (long b = first; b < last; ++b) {
+      const long begin = b * kNodeBlock, end = std::min(begin + kNodeBlock, nodes);
+      kick_and_drift_nodes(elements_, k, begin, end, wide);
+      block_kinetic_[std::size_t(b)] = kinetic_energy(begin, end);
+    }
   };
   if (run_parallel(nodes))
     node_split_.run(kick_blocks);
   else
     kick_blocks(0, node_split_.units());
+}
+
+// Sum of m |v_bar|^2 / 2 over nodes [begin, end), v_bar the synchronised
+// velocity (v^{n-1/2} + v^{n+1/2})/2: the kinetic energy at t^n, x and y
+// in two sums so that two chains of additions run side by side.
+double Simulation::kinetic_energy(long begin, long end) const {
+  double kx = 0, ky = 0;
+  for (long n = begin; n < end; ++n) {
+    const double vx = 0.5 * (v_[2 * n] + v_prev_[2 * n]);
+    const double vy = 0.5 * (v_[2 * n + 1] + v_prev_[2 * n + 1]);
+    kx += 0.5 * mass_[n] * vx * vx;
+    ky += 0.5 * mass_[n] * vy * vy;
+  }
+  return kx + ky;
 }
 
 // Only the dofs that contact and tractions load carry a nodal force, so
@@ -319,11 +348,15 @@ void Simulation::account_energy(const ElementPass& pass, const ContactPass& cont
   work_ += work;
   if (!energy_step()) return;
 
-  double kinetic = 0;
-  for (std::size_t d = 0; d < v_.size(); ++d) {
-    const double vbar = 0.5 * (v_[d] + v_prev_[d]);
-    kinetic += 0.5 * mass_[d / 2] * vbar * vbar;
+  // The kick summed each block before the boundary velocities replaced the
+  // prescribed components: those blocks again, with them.
+  for (long b : prescribed_blocks_) {
+    const long begin = b * kNodeBlock;
+    block_kinetic_[std::size_t(b)] =
+        kinetic_energy(begin, std::min(begin + kNodeBlock, long(mesh_.node_count())));
   }
+  double kinetic = 0;  // the kick's blocks in order: the same sum for any thread count
+  for (double block : block_kinetic_) kinetic += block;
   energy_.kinetic = kinetic;
   energy_.strain = pass.strain_energy;
   energy_.contact = contact.potential;

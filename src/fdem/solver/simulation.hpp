@@ -136,6 +136,7 @@ class Simulation {
   void initial_velocities();
   void kick_and_drift();
   void clear_nodal_forces();
+  double kinetic_energy(long begin, long end) const;
   void account_energy(const ElementPass& pass, const ContactPass& contact);
   [[noreturn]] void report_instability(const char* what) const;
 
@@ -158,6 +159,8 @@ class Simulation {
 
   std::vector<double> mass_;       ///< lumped mass per node [kg/m]
   std::vector<double> inv_mass_;   ///< 1/m per node
+  std::vector<double> block_kinetic_;  ///< kinetic energy per kick block, on energy steps [J/m]
+  std::vector<long> prescribed_blocks_;  ///< the kick blocks that hold prescribed dofs, sorted
   std::vector<double> u_;          ///< u^n [m]
   std::vector<double> u_next_;     ///< u^{n+1} once the step has drifted [m]
   std::vector<double> v_;          ///< v^{n-1/2} before the kick, v^{n+1/2} after [m/s]
