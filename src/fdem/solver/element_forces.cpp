@@ -88,15 +88,15 @@ inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
   return __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
 }
 
-/// The eight-lane pairs: one broadcast load and three masked broadcast
-/// loads, four instructions. Written with __builtin_shufflevector, GCC 12
+/// The eight-lane pairs: one load and three masked broadcast loads, four
+/// instructions. Written with __builtin_shufflevector, GCC 12
 /// made nine of them (four loads, three shuffles and two register moves);
 /// three inserts from memory instead of the masked broadcasts measured the
 /// same within 2-3%.
 template <>
 __attribute__((target("avx512f,avx512dq"))) inline Lanes8 pairs<Lanes8>(
     const double* __restrict w, const uint32_t* i, int first) {
-  __m512d q = _mm512_broadcast_f64x2(_mm_loadu_pd(w + i[first]));
+  __m512d q = _mm512_castpd128_pd512(_mm_loadu_pd(w + i[first]));  // lanes 2-7 set below
   q = _mm512_mask_broadcast_f64x2(q, 0x0c, _mm_loadu_pd(w + i[first + 2]));
   q = _mm512_mask_broadcast_f64x2(q, 0x30, _mm_loadu_pd(w + i[first + 4]));
   q = _mm512_mask_broadcast_f64x2(q, 0xc0, _mm_loadu_pd(w + i[first + 6]));
