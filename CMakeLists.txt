@@ -41,12 +41,27 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
+# src/fdem/gmsh/ is the Gmsh module (src/fdem/mesh/gmsh_module.hpp): the
+# only code that uses the Gmsh library, loaded by fdem when it meshes. The
+# rest is the library every program links; it does not link Gmsh.
 file(GLOB_RECURSE FDEM_SOURCES CONFIGURE_DEPENDS src/fdem/*.cpp)
+file(GLOB FDEM_GMSH_SOURCES CONFIGURE_DEPENDS src/fdem/gmsh/*.cpp)
+list(REMOVE_ITEM FDEM_SOURCES ${FDEM_GMSH_SOURCES})
 add_library(fdem_lib STATIC ${FDEM_SOURCES})
-target_include_directories(fdem_lib PUBLIC src ${GMSH_INCLUDE_DIR})
+target_include_directories(fdem_lib PUBLIC src)
 target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
-                      nlohmann_json::nlohmann_json ${GMSH_LIBRARY} PkgConfig::FFTW3)
+                      nlohmann_json::nlohmann_json PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
+
+add_library(fdem_gmsh MODULE ${FDEM_GMSH_SOURCES} src/fdem/mesh/crack_geometry.cpp)
+target_include_directories(fdem_gmsh PRIVATE src ${GMSH_INCLUDE_DIR})
+target_link_libraries(fdem_gmsh PRIVATE OpenMP::OpenMP_CXX ${GMSH_LIBRARY})
+target_compile_options(fdem_gmsh PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
+# The module's own definitions win over any of the same name in the program.
+target_link_options(fdem_gmsh PRIVATE -Wl,-Bsymbolic)
+set_target_properties(fdem_gmsh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(fdem_lib PRIVATE FDEM_GMSH_MODULE_PATH="$<TARGET_FILE:fdem_gmsh>")
+add_dependencies(fdem_lib fdem_gmsh)
 # -Wno-psabi: the SIMD lanes of the element kernel never cross a library
 # boundary, so GCC's note on the AVX calling convention does not apply.
 target_compile_options(fdem_lib PUBLIC -Wall -Wextra -Wno-psabi $<$<CONFIG:Release>:-O3>)

@@ -64,6 +64,23 @@ TEST(BadInput, BadArgumentsExitTwo) {
   EXPECT_NE(missing.err.find("/nonexistent/case.toml"), std::string::npos) << missing.err;
 }
 
+// Gmsh is a module that fdem loads only to mesh (src/fdem/mesh/gmsh_module.hpp);
+// one that is missing or is no module is a bad setup, reported like bad
+// input: exit 2, naming the file. FDEM_MESH_CACHE=off, so that the mesh is
+// made, not read from a cache.
+TEST(GmshModule, AMissingOrForeignModuleExitsTwoNamingTheFile) {
+  ::setenv("FDEM_MESH_CACHE", "off", 1);
+  for (const std::string& module : {std::string("/nonexistent/libfdem_gmsh.so"), kSmall}) {
+    ::setenv("FDEM_GMSH_MODULE", module.c_str(), 1);
+    const Result r = fdem("mesh " + kSmall);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("cannot load fdem's Gmsh module " + module), std::string::npos) << r.err;
+  }
+  ::unsetenv("FDEM_GMSH_MODULE");
+  EXPECT_EQ(fdem("mesh " + kSmall).status, 0);
+  ::unsetenv("FDEM_MESH_CACHE");
+}
+
 TEST(Run, WritesTheOutputContract) {
   const fs::path out = scratch("run");
   const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() +

@@ -1,4 +1,4 @@
-#include "fdem/mesh/gmsh_session.hpp"
+#include "fdem/gmsh/gmsh_session.hpp"
 
 #include <gmsh.h>
 #include <omp.h>

@@ -10,7 +10,7 @@
 
 #include "fdem/core/error.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
-#include "fdem/mesh/gmsh_session.hpp"
+#include "fdem/gmsh/gmsh_session.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 
 namespace fdem {

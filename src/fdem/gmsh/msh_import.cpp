@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "fdem/core/error.hpp"
-#include "fdem/mesh/gmsh_session.hpp"
+#include "fdem/gmsh/gmsh_session.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 
 namespace fdem {
