@@ -49,6 +49,8 @@ file(GLOB FDEM_GMSH_SOURCES CONFIGURE_DEPENDS src/fdem/gmsh/*.cpp)
 list(REMOVE_ITEM FDEM_SOURCES ${FDEM_GMSH_SOURCES})
 add_library(fdem_lib STATIC ${FDEM_SOURCES})
 target_include_directories(fdem_lib PUBLIC src)
+# gmsh.h for GMSH_API_VERSION only (the mesh cache's key).
+target_include_directories(fdem_lib PRIVATE ${GMSH_INCLUDE_DIR})
 target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json PkgConfig::FFTW3 ${CMAKE_DL_LIBS})

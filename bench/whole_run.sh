@@ -8,8 +8,9 @@
 #     (1x, 4x, 16x the elements), 1 thread, dt = 1e-9 s (stable for all
 #     three: the contact limit falls with the element size), SCALE_STEPS
 #     steps, median of REPEATS (the three sizes interleaved);
-#   - peak resident memory (/usr/bin/time -v) of the 1x run and, unless
-#     MILLION=0, of a plate of about one million elements (a few steps).
+#   - peak resident memory (/usr/bin/time -v) of the 1x run, meshing and
+#     from the mesh cache, and, unless MILLION=0, of a plate of about one
+#     million elements (a few steps).
 #   bench/whole_run.sh [fdem binary, default build/fdem]
 # Environment: REPEATS (5), DURATION (2e-5), SCALE_STEPS (1000), MILLION (1).
 set -euo pipefail
@@ -20,6 +21,9 @@ million=${MILLION:-1}
 case_file=$root/cases/paper/horizontal.toml
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# A mesh cache of this benchmark's own, empty at the start: the first run of
+# each plate meshes it with Gmsh, the later ones read it (mesh_cache.hpp).
+export FDEM_MESH_CACHE=$work/mesh_cache
 
 # run NAME THREADS [--set ...]: one run under /usr/bin/time -v into $work/NAME.
 run() {
@@ -85,8 +89,11 @@ for size, label in (("0.48e-3", "1x"), ("0.24e-3", "4x"), ("0.12e-3", "16x")):
     print(f"| {label} ({float(size) * 1e3:g} mm) | {summary(names[0])['mesh']['elements']} | "
           f"{ns:.2f} | {ns / base:.2f} | {max(peak_mb(n) for n in names):.0f} |")
 print()
+cached = [f"t1_{i}" for i in range(1, repeats)]
 print(f"peak RSS, paper plate (1 thread, {summary('t1_0')['mesh']['elements']} elements): "
-      f"{peak_mb('t1_0'):.1f} MB")
+      f"{peak_mb('t1_0'):.1f} MB meshing it (the first run, Gmsh loaded)"
+      + (f", {max(peak_mb(n) for n in cached):.1f} MB from the mesh cache (the later runs)"
+         if cached else ""))
 if million:
     print(f"peak RSS, {summary('million')['mesh']['elements']} elements: {peak_mb('million'):.0f} MB")
 EOF

@@ -5,12 +5,13 @@ include(GoogleTest)
 foreach(suite unit physics)
   file(GLOB SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/test_*.cpp)
   if(SUITE_SOURCES)
-    add_executable(fdem_${suite}_tests ${SUITE_SOURCES})
+    add_executable(fdem_${suite}_tests ${SUITE_SOURCES} support/test_environment.cpp)
     target_link_libraries(fdem_${suite}_tests PRIVATE fdem_lib GTest::gtest_main)
     target_include_directories(fdem_${suite}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(fdem_${suite}_tests PRIVATE
       FDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/cases"
-      FDEM_EXE="$<TARGET_FILE:fdem>")
+      FDEM_EXE="$<TARGET_FILE:fdem>"
+      FDEM_TEST_MESH_CACHE="${CMAKE_BINARY_DIR}/test_mesh_cache")
     add_dependencies(fdem_${suite}_tests fdem)
     # ctest runs two suites at once on two cores: one OpenMP thread each keeps
     # the cores from being oversubscribed (tests that need threads ask for them).

@@ -11,6 +11,7 @@
 #include "fdem/mesh/crack_aperture.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/mesh/crack_split.hpp"
+#include "fdem/mesh/mesh_cache.hpp"
 #include "fdem/mesh/spatial_order.hpp"
 
 namespace fdem {
@@ -20,7 +21,7 @@ namespace {
 /// The plate with every crack embedded: the enabled ones split and opened,
 /// the curves of the others dropped, since they are no boundary.
 Mesh plate_with_cracks(const GeometrySpec& g) {
-  Mesh mesh = mesh_plate(g);
+  Mesh mesh = cached_mesh_plate(g);
   check_and_orient(mesh, "plate");
   // Ordered before the split, which appends the duplicated nodes: the
   // intact, closed and open meshes then share their numbering.

@@ -1,0 +1,142 @@
+#include "fdem/mesh/mesh_cache.hpp"
+
+#include <gmsh.h>  // GMSH_API_VERSION only: fdem does not link Gmsh
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "fdem/core/checksum.hpp"
+#include "fdem/core/error.hpp"
+#include "fdem/io/atomic_file.hpp"
+#include "fdem/io/binary_stream.hpp"
+#include "fdem/mesh/crack_geometry.hpp"
+#include "fdem/mesh/gmsh_module.hpp"
+#include "fdem/mesh/mesh_builder.hpp"
+
+namespace fdem {
+
+namespace {
+
+constexpr uint64_t kMagic = 0x6873656d6d656466ULL;  // "fdemmesh"
+constexpr uint32_t kFormat = 1;
+
+std::string read_whole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return in ? bytes.str() : std::string();
+}
+
+/// What the mesh of a plate depends on, as text: the mesher (Gmsh's API
+/// version, the module's bytes) and the geometry, every number to 17 digits.
+std::string cache_key(const GeometrySpec& g, const std::string& module_bytes) {
+  std::ostringstream key;
+  key.precision(17);
+  key << "fdem plate mesh " << kFormat << "\ngmsh " << GMSH_API_VERSION << "\nmodule " << std::hex
+      << fnv1a64(module_bytes) << std::dec << "\nplate " << g.width << ' ' << g.height << ' '
+      << g.mesh_size << '\n';
+  for (const CrackSpec& c : g.cracks)
+    key << "crack " << c.name << ' ' << c.center[0] << ' ' << c.center[1] << ' ' << c.length << ' '
+        << c.angle << ' ' << c.tip_taper << '\n';
+  return key.str();
+}
+
+template <class Map, class Put>
+void put_map(BinaryWriter& out, const Map& map, Put put_value) {
+  out.put(uint64_t(map.size()));
+  for (const auto& [name, value] : map) {
+    out.put(name);
+    put_value(value);
+  }
+}
+
+/// The file: magic, format, key, the mesh, then the FNV-1a of all before.
+std::string file_bytes(const std::string& key, const Mesh& m) {
+  BinaryWriter out;
+  out.put(kMagic);
+  out.put(kFormat);
+  out.put(key);
+  out.put(m.x);
+  out.put(m.y);
+  out.put(m.triangles);
+  out.put(m.triangle_ids);
+  put_map(out, m.boundaries, [&](const Boundary& b) {
+    out.put(b.edges);
+    out.put(b.nodes);
+  });
+  put_map(out, m.regions, [&](const std::vector<int32_t>& r) { out.put(r); });
+  std::string bytes = out.bytes();
+  const uint64_t sum = fnv1a64(bytes);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return bytes;
+}
+
+/// The cached mesh, if `bytes` are a whole cache file of `key`. A plate
+/// straight from Gmsh has no split cracks, so none are stored.
+std::optional<Mesh> mesh_of(const std::string& bytes, const std::string& key,
+                            const std::string& path) {
+  if (bytes.size() < sizeof(uint64_t)) return std::nullopt;
+  const std::size_t body = bytes.size() - sizeof(uint64_t);
+  uint64_t sum;
+  std::memcpy(&sum, bytes.data() + body, sizeof sum);
+  if (fnv1a64(std::string_view(bytes).substr(0, body)) != sum) return std::nullopt;
+  try {
+    BinaryReader in(std::string_view(bytes).substr(0, body), path);
+    if (in.get<uint64_t>() != kMagic || in.get<uint32_t>() != kFormat) return std::nullopt;
+    if (in.get_string() != key) return std::nullopt;  // another plate with the same hash
+    Mesh m;
+    in.get(m.x);
+    in.get(m.y, m.x.size(), "node y");
+    in.get(m.triangles);
+    in.get(m.triangle_ids, m.triangles.size(), "triangle ids");
+    for (uint64_t n = in.get<uint64_t>(); n > 0; --n) {
+      Boundary& b = m.boundaries[in.get_string()];
+      in.get(b.edges);
+      in.get(b.nodes);
+    }
+    for (uint64_t n = in.get<uint64_t>(); n > 0; --n) in.get(m.regions[in.get_string()]);
+    in.finish();
+    return m;
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::string mesh_cache_dir() {
+  if (const char* dir = std::getenv("FDEM_MESH_CACHE"); dir && *dir)
+    return std::string(dir) == "off" ? "" : dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return std::string(xdg) + "/fdem/meshes";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/fdem/meshes";
+  return "";
+}
+
+Mesh cached_mesh_plate(const GeometrySpec& g) {
+  clip_cracks(g);  // its checks, whatever the cache holds (aperture is not in the key)
+  const std::string dir = mesh_cache_dir(), module = gmsh_module_path();
+  const std::string module_bytes = module.empty() ? "" : read_whole(module);
+  if (dir.empty() || module_bytes.empty()) return mesh_plate(g);
+  const std::string key = cache_key(g, module_bytes);
+  char name[32];
+  std::snprintf(name, sizeof name, "plate-%016llx.mesh",
+                static_cast<unsigned long long>(fnv1a64(key)));
+  const std::string path = dir + "/" + name;
+  if (std::optional<Mesh> cached = mesh_of(read_whole(path), key, path)) return *cached;
+  Mesh mesh = mesh_plate(g);
+  try {
+    std::filesystem::create_directories(dir);
+    write_file_atomic(path, file_bytes(key, mesh));
+  } catch (const std::exception&) {
+    // A cache that cannot be written (read-only, full) is no cache: the run goes on.
+  }
+  return mesh;
+}
+
+}  // namespace fdem
