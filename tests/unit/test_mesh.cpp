@@ -1,8 +1,6 @@
 // Unit tests of the mesh module: the Gmsh plate, .msh import and export,
 // orientation and statistics.
 #include <gtest/gtest.h>
-
-#include "support/expect_input_error.hpp"
 #include <unistd.h>
 
 #include <chrono>
@@ -15,6 +13,8 @@
 #include "fdem/core/error.hpp"
 #include "fdem/mesh/mesh.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
+#include "support/expect_input_error.hpp"
+#include "support/expect_same_mesh.hpp"
 
 namespace fdem {
 namespace {
@@ -328,19 +328,7 @@ TEST(WriteMsh, RoundTripsThroughImport) {
   Mesh back = import_msh(f.path);
   check_and_orient(back, f.path);
 
-  EXPECT_EQ(back.node_count(), m.node_count());
-  EXPECT_EQ(back.element_count(), m.element_count());
-  EXPECT_EQ(back.x, m.x);  // 17 digits round-trip exactly
-  EXPECT_EQ(back.y, m.y);
-  EXPECT_EQ(back.triangles, m.triangles);
-  EXPECT_EQ(back.triangle_ids, m.triangle_ids);
-  EXPECT_EQ(back.regions, m.regions);
-  ASSERT_EQ(back.boundaries.size(), m.boundaries.size());
-  for (const auto& [name, b] : m.boundaries) {
-    ASSERT_TRUE(back.boundaries.count(name)) << name;
-    EXPECT_EQ(back.boundaries.at(name).edges, b.edges) << name;
-    EXPECT_EQ(back.boundaries.at(name).nodes, b.nodes) << name;
-  }
+  test::expect_same_mesh(back, m);  // 17 digits round-trip exactly
 }
 
 TEST(WriteMsh, UnwritablePathThrowsOutputError) {

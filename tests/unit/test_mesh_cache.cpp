@@ -7,12 +7,14 @@
 #include <fstream>
 
 #include "fdem/mesh/mesh_builder.hpp"
+#include "support/expect_same_mesh.hpp"
 #include "support/run_fdem.hpp"
 
 namespace fdem {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expect_same_mesh;
 
 /// A coarse cracked plate (about 1,300 elements), quick to mesh.
 Case coarse_cracked_plate(double aperture = 5e-8, double mesh_size = 1.5e-3) {
@@ -22,25 +24,6 @@ Case coarse_cracked_plate(double aperture = 5e-8, double mesh_size = 1.5e-3) {
   crack.aperture = aperture;
   c.geometry.cracks.push_back(crack);
   return c;
-}
-
-void expect_same_mesh(const Mesh& a, const Mesh& b) {
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.triangle_ids, b.triangle_ids);
-  ASSERT_EQ(a.boundaries.size(), b.boundaries.size());
-  for (const auto& [name, boundary] : a.boundaries) {
-    ASSERT_TRUE(b.boundaries.count(name)) << name;
-    EXPECT_EQ(boundary.edges, b.boundaries.at(name).edges) << name;
-    EXPECT_EQ(boundary.nodes, b.boundaries.at(name).nodes) << name;
-  }
-  EXPECT_EQ(a.regions, b.regions);
-  ASSERT_EQ(a.cracks.size(), b.cracks.size());
-  for (std::size_t i = 0; i < a.cracks.size(); ++i) {
-    EXPECT_EQ(a.cracks[i].pairs, b.cracks[i].pairs);
-    EXPECT_EQ(a.cracks[i].position, b.cracks[i].position);
-  }
 }
 
 std::vector<fs::path> files_in(const fs::path& dir) {
