@@ -39,8 +39,8 @@ __attribute__((target("avx512f,avx512dq"), always_inline)) inline __m512d slot_c
 /// Four nodes in the four 128-bit lanes of a zmm register, (x, y) each:
 /// the operations of kick_scalar, lane by lane. A group whose nodes have
 /// other than one row of corner slots each (more than kRowSlots corners)
-/// takes the scalar path. Per node: 8 + 4 loads and one add per slot row
-/// where the scalar loop needs 2.5 times the instructions.
+/// takes the scalar path. About 23 instructions a node, against 60 in the
+/// scalar loop (counted in the disassembly).
 __attribute__((target("avx512f,avx512dq"))) void kick_avx512(const ElementSet& set,
                                                              const KickDrift& k, long begin,
                                                              long end) {
