@@ -3,10 +3,12 @@
 // again; the key follows the geometry but not the aperture.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
 #include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/mesh/mesh_cache.hpp"
 #include "support/expect_same_mesh.hpp"
 #include "support/run_fdem.hpp"
 
@@ -100,6 +102,26 @@ TEST_F(MeshCache, ADamagedFileIsMeshedAgainAndReplaced) {
     expect_same_mesh(build_mesh(coarse_cracked_plate()), first);
     EXPECT_EQ(fs::file_size(files[0]), size) << "damage " << how;
   }
+}
+
+// The cache keeps at most kMeshCacheBytes: the plates read least recently
+// go first, never the one just written, and other files stay.
+TEST_F(MeshCache, TrimRemovesTheLeastRecentlyUsedPlates) {
+  fs::create_directories(dir_);
+  const auto now = fs::file_time_type::clock::now();
+  for (int i = 0; i < 4; ++i) {
+    const fs::path p = dir_ / ("plate-" + std::to_string(i) + ".mesh");
+    std::ofstream(p) << std::string(100, 'x');
+    fs::last_write_time(p, now - std::chrono::hours(4 - i));  // plate-0 the oldest
+  }
+  std::ofstream(dir_ / "notes.txt") << std::string(1000, 'y');
+  trim_mesh_cache(dir_.string(), 250, (dir_ / "plate-0.mesh").string());
+  EXPECT_TRUE(fs::exists(dir_ / "plate-0.mesh"));  // kept: just written
+  EXPECT_FALSE(fs::exists(dir_ / "plate-1.mesh"));
+  EXPECT_FALSE(fs::exists(dir_ / "plate-2.mesh"));
+  EXPECT_TRUE(fs::exists(dir_ / "plate-3.mesh"));
+  EXPECT_TRUE(fs::exists(dir_ / "notes.txt"));
+  trim_mesh_cache((dir_ / "missing").string(), 0, "");  // no folder: nothing to do
 }
 
 TEST_F(MeshCache, OffOrUnwritableMeansMeshedEachTime) {

@@ -2,6 +2,7 @@
 
 #include <gmsh.h>  // GMSH_API_VERSION only: fdem does not link Gmsh
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -118,6 +119,33 @@ std::string mesh_cache_dir() {
   return "";
 }
 
+void trim_mesh_cache(const std::string& dir, std::uintmax_t max_bytes, const std::string& keep) {
+  namespace fs = std::filesystem;
+  struct Entry {
+    fs::file_time_type time;
+    std::uintmax_t bytes;
+    fs::path path;
+  };
+  std::vector<Entry> plates;
+  std::uintmax_t total = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("plate-", 0) != 0 || !name.ends_with(".mesh")) continue;
+    const std::uintmax_t bytes = entry.file_size(ec);
+    if (ec) continue;
+    plates.push_back({entry.last_write_time(ec), bytes, entry.path()});
+    total += bytes;
+  }
+  std::sort(plates.begin(), plates.end(),
+            [](const Entry& a, const Entry& b) { return a.time < b.time; });
+  for (const Entry& plate : plates) {
+    if (total <= max_bytes) break;
+    if (plate.path == fs::path(keep)) continue;
+    if (fs::remove(plate.path, ec)) total -= plate.bytes;
+  }
+}
+
 Mesh cached_mesh_plate(const GeometrySpec& g) {
   clip_cracks(g);  // its checks, whatever the cache holds (aperture is not in the key)
   const std::string dir = mesh_cache_dir(), module = gmsh_module_path();
@@ -128,11 +156,16 @@ Mesh cached_mesh_plate(const GeometrySpec& g) {
   std::snprintf(name, sizeof name, "plate-%016llx.mesh",
                 static_cast<unsigned long long>(fnv1a64(key)));
   const std::string path = dir + "/" + name;
-  if (std::optional<Mesh> cached = mesh_of(read_whole(path), key, path)) return *cached;
+  if (std::optional<Mesh> cached = mesh_of(read_whole(path), key, path)) {
+    std::error_code ec;  // the file's time is when it was last read, for trim_mesh_cache
+    std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
+    return *cached;
+  }
   Mesh mesh = mesh_plate(g);
   try {
     std::filesystem::create_directories(dir);
     write_file_atomic(path, file_bytes(key, mesh));
+    trim_mesh_cache(dir, kMeshCacheBytes, path);
   } catch (const std::exception&) {
     // A cache that cannot be written (read-only, full) is no cache: the run goes on.
   }
