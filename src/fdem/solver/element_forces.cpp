@@ -63,20 +63,17 @@ struct ElementView {
         g01(s.g01.data()), g10(s.g10.data()), g11(s.g11.data()), area0(s.area0.data()) {}
 };
 
-/// Shuffle masks: for each result lane, its index into the lanes of the
-/// two shuffled vectors.
-using LaneIndex = int64_t __attribute__((vector_size(32)));
-using LaneIndex8 = int64_t __attribute__((vector_size(64)));
-
-/// Even lanes of a and b interleaved (x0, x1, x2, ...) and the odd ones.
+/// Even lanes of a and b interleaved (x0, x1, x2, ...) and the odd ones
+/// (__builtin_shufflevector: the lanes of a, then those of b, by index; GCC
+/// and clang both take it).
 template <class T>
 inline void unpack(const T& a, const T& b, T& even, T& odd) {
   if constexpr (lanes_of<T> == 4) {
-    even = __builtin_shuffle(a, b, LaneIndex{0, 4, 2, 6});
-    odd = __builtin_shuffle(a, b, LaneIndex{1, 5, 3, 7});
+    even = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+    odd = __builtin_shufflevector(a, b, 1, 5, 3, 7);
   } else {
-    even = __builtin_shuffle(a, b, LaneIndex8{0, 8, 2, 10, 4, 12, 6, 14});
-    odd = __builtin_shuffle(a, b, LaneIndex8{1, 9, 3, 11, 5, 13, 7, 15});
+    even = __builtin_shufflevector(a, b, 0, 8, 2, 10, 4, 12, 6, 14);
+    odd = __builtin_shufflevector(a, b, 1, 9, 3, 11, 5, 13, 7, 15);
   }
 }
 
