@@ -82,8 +82,17 @@ inline void unpack(const T& a, const T& b, T& even, T& odd) {
 template <class T>
 inline T pairs(const double* __restrict w, const uint32_t* i, int first) {
   const XY p0 = load<XY>(w + i[first]), p1 = load<XY>(w + i[first + 2]);
-  return __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
+  const auto q = __builtin_shufflevector(p0, p1, 0, 1, 2, 3);
+  if constexpr (lanes_of<T> == 4) {
+    return q;
+  } else {
+    const XY p2 = load<XY>(w + i[first + 4]), p3 = load<XY>(w + i[first + 6]);
+    const auto r = __builtin_shufflevector(p2, p3, 0, 1, 2, 3);
+    return __builtin_shufflevector(q, r, 0, 1, 2, 3, 4, 5, 6, 7);
+  }
 }
+
+#ifndef __clang__
 
 /// The eight-lane pairs: one load and three masked broadcast loads, four
 /// instructions. Written with __builtin_shufflevector, GCC 12
@@ -99,6 +108,8 @@ __attribute__((target("avx512f,avx512dq"))) inline Lanes8 pairs<Lanes8>(
   q = _mm512_mask_broadcast_f64x2(q, 0xc0, _mm_loadu_pd(w + i[first + 6]));
   return Lanes8(q);
 }
+#endif  // clang (the fuzz build) refuses this 512-bit return into a caller
+        // compiled without AVX-512, before inlining; it takes the form above
 
 /// The x and y of one corner node of each lane: w[i[l]] and w[i[l] + 1].
 /// Each node's (x, y) pair is one 16-byte load; the even lanes' pairs fill
