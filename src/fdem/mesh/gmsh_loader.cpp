@@ -1,7 +1,6 @@
 /// \file Loading the Gmsh module (gmsh_module.hpp), and mesh_plate and
 /// import_msh calling through it.
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
