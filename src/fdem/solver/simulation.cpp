@@ -186,7 +186,7 @@ void Simulation::step() {
   const auto nodal_forces = [&] {
     if (contact_) contact = contact_->add_forces(u_.data(), v_.data(), dt_, f_.data());
     bcs_.add_tractions(t, f_.data());
-    if (gravity_[0] != 0.0 || gravity_[1] != 0.0)
+    if (has_gravity())
       for (std::size_t d = 0; d < u_.size(); ++d) f_[d] += mass_[d / 2] * gravity_[d % 2];
   };
   const bool alongside = !contact_ || contact_->fits_one_thread();
@@ -262,16 +262,14 @@ void Simulation::kick_and_drift() {
   const bool with_energy = energy_step();
   const auto kick_blocks = [&](long first, long last) {
     if (!with_energy) {
-      kick_and_drift_nodes(elements_, k, first * kNodeBlock, std::min(last * kNodeBlock, nodes),
-                           wide);
+      kick_and_drift_nodes(elements_, k, first * kNodeBlock, block_end(last - 1), wide);
       return;
     }
     // On energy steps, each block's kinetic energy right after its kick,
     // while its velocities are in cache and on the threads.
     for (long b = first; b < last; ++b) {
-      const long begin = b * kNodeBlock, end = std::min(begin + kNodeBlock, nodes);
-      kick_and_drift_nodes(elements_, k, begin, end, wide);
-      block_kinetic_[std::size_t(b)] = kinetic_energy(begin, end);
+      kick_and_drift_nodes(elements_, k, b * kNodeBlock, block_end(b), wide);
+      block_kinetic_[std::size_t(b)] = kinetic_energy(b * kNodeBlock, block_end(b));
     }
   };
   if (run_parallel(nodes))
@@ -299,7 +297,7 @@ double Simulation::kinetic_energy(long begin, long end) const {
 // 1-thread step (paired runs: 0.958 and 0.985 without it). With gravity,
 // every dof is loaded.
 void Simulation::clear_nodal_forces() {
-  if (gravity_[0] != 0.0 || gravity_[1] != 0.0) {
+  if (has_gravity()) {
     std::fill(f_.begin(), f_.begin() + long(u_.size()), 0.0);
     return;
   }
@@ -317,7 +315,7 @@ void Simulation::account_energy(const ElementPass& pass, const ContactPass& cont
   double dissipated = pass.damping_power * dt;
   double work = 0;
   const bool mass_damped = mass_damping_ > 0;
-  const bool gravity = gravity_[0] != 0.0 || gravity_[1] != 0.0;
+  const bool gravity = has_gravity();
   if (mass_damped || gravity) {
     for (std::size_t d = 0; d < v_.size(); ++d) {
       const double vbar = 0.5 * (v_[d] + v_prev_[d]);
@@ -350,11 +348,8 @@ void Simulation::account_energy(const ElementPass& pass, const ContactPass& cont
 
   // The kick summed each block before the boundary velocities replaced the
   // prescribed components: those blocks again, with them.
-  for (long b : prescribed_blocks_) {
-    const long begin = b * kNodeBlock;
-    block_kinetic_[std::size_t(b)] =
-        kinetic_energy(begin, std::min(begin + kNodeBlock, long(mesh_.node_count())));
-  }
+  for (long b : prescribed_blocks_)
+    block_kinetic_[std::size_t(b)] = kinetic_energy(b * kNodeBlock, block_end(b));
   double kinetic = 0;  // the kick's blocks in order: the same sum for any thread count
   for (double block : block_kinetic_) kinetic += block;
   energy_.kinetic = kinetic;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The explicit FDEM simulation: state, one readable step, and the
 /// energy balance (SPEC 1.1).
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -137,6 +138,11 @@ class Simulation {
   void kick_and_drift();
   void clear_nodal_forces();
   double kinetic_energy(long begin, long end) const;
+  bool has_gravity() const { return gravity_[0] != 0.0 || gravity_[1] != 0.0; }
+  /// One past the last node of kick block b.
+  long block_end(long b) const {
+    return std::min((b + 1) * kNodeBlock, long(mesh_.node_count()));
+  }
   void account_energy(const ElementPass& pass, const ContactPass& contact);
   [[noreturn]] void report_instability(const char* what) const;
 
