@@ -9,12 +9,15 @@
 //   fdem report out/sweep_small
 //   fdem --version
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "fdem/core/error.hpp"
 #include "fdem/core/interrupt.hpp"
+#include "fdem/core/standard_streams.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/io/vtu_writer.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
@@ -54,9 +57,22 @@ int mesh_command(const std::string& case_path, const std::vector<std::string>& o
   return fdem::exit_ok;
 }
 
-}  // namespace
+/// Throws InputError when `option` was given with an empty value (`-o ""`).
+void refuse_empty(const CLI::Option* option, const std::string& value) {
+  if (option->count() > 0 && value.empty())
+    throw fdem::InputError("-o/" + option->get_name() + ": an empty path; give a folder or a file name");
+}
 
-int main(int argc, char** argv) {
+/// The exit status once standard output has been flushed: a full disk or
+/// a closed pipe there (`fdem mesh ... > /dev/full`) fails the command.
+int with_flushed_stdout(int status) {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
+  std::fprintf(stderr, "fdem: cannot write standard output: %s\n", std::strerror(errno));
+  return status == fdem::exit_ok ? fdem::exit_io : status;
+}
+
+/// The command of `argv`, run; its exit status (SPEC 3.1).
+int run_command(int argc, char** argv) {
   CLI::App app{"fdem: combined finite-discrete element simulation of cracked solids"};
   app.set_version_flag("--version", std::string("fdem ") + FDEM_VERSION);
   app.require_subcommand(1);
@@ -80,17 +96,26 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads,
                   "threads of the step loop (default: all processors; more than the "
                   "processors slows the run, with a warning)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            const bool digits =
+                !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            if (digits && text.size() <= 4) return "";
+            return "'" + text + "' is not a thread count: 0 (all processors) or 1 to 9999";
+          },
+          "0..9999"));
   run->add_flag("--quiet", quiet, "no progress line");
 
   CLI::App* mesh = app.add_subcommand("mesh", "build the mesh of a case, print its statistics");
   mesh->add_option("case", case_path, "case file (TOML)")->required();
-  mesh->add_option("-o,--output", output, "write the mesh: MESH.vtu or MESH.msh");
+  CLI::Option* mesh_output =
+      mesh->add_option("-o,--output", output, "write the mesh: MESH.vtu or MESH.msh");
   mesh->add_option("--set", overrides, "override a key: key.path=value (TOML syntax)");
 
   CLI::App* sweep = app.add_subcommand("sweep", "run a grid or a list of overridden cases");
   sweep->add_option("sweep", sweep_path, "sweep file (TOML)")->required();
-  sweep->add_option("-o,--output", output, "output folder (default: out/<sweep name>)");
+  CLI::Option* sweep_output =
+      sweep->add_option("-o,--output", output, "output folder (default: out/<sweep name>)");
   sweep->add_option("--set", overrides,
                     "override a key of every point: key.path=value (after the file's set)");
 
@@ -110,9 +135,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*mesh) return mesh_command(case_path, overrides, output);
-    if (*report) return fdem::write_report(report_dir);
-    fdem::install_interrupt_handlers();
+    for (const CLI::Option* o : {run_output, mesh_output, sweep_output}) refuse_empty(o, output);
+    if (*mesh || *report) {
+      // No run loop polls the flag: a signal ends these at once, as by default.
+      fdem::restore_default_interrupt_handlers();
+      if (fdem::interrupt_signal() != 0) return fdem::exit_interrupted;
+      return *mesh ? mesh_command(case_path, overrides, output) : fdem::write_report(report_dir);
+    }
     if (*sweep) {
       fdem::Sweep s = fdem::read_sweep(sweep_path);
       s.set.insert(s.set.end(), overrides.begin(), overrides.end());
@@ -134,4 +163,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fdem: %s\n", e.what());
     return fdem::exit_io;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Before anything opens a file, and before the first signal can come.
+  fdem::reopen_closed_standard_streams();
+  fdem::install_interrupt_handlers();
+  return with_flushed_stdout(run_command(argc, argv));
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "support/run_fdem.hpp"
+#include "support/same_outputs.hpp"
 #include "support/spawn_fdem.hpp"
 
 namespace {
@@ -40,31 +41,9 @@ double last_time(const fs::path& csv) {
   return std::stod(text.substr(start, text.find(',', start) - start));
 }
 
-Json summary_numbers(const fs::path& dir) {
-  Json j = Json::parse(read(dir / "summary.json"));
-  j.erase("performance");  // timings
-  j.erase("checkpoint");   // how often it was written, and when it resumed
-  return j;
-}
-
-/// Every file of a run's output, but the checkpoint and the timings, is
-/// byte for byte the same in `a` and `b`.
-void expect_same_outputs(const fs::path& a, const fs::path& b) {
-  std::size_t compared = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(a)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path rel = fs::relative(entry.path(), a);
-    if (rel == "summary.json" || rel == "checkpoint.bin") continue;
-    ASSERT_TRUE(fs::exists(b / rel)) << rel;
-    EXPECT_TRUE(read(entry.path()) == read(b / rel)) << rel << " differs";
-    ++compared;
-  }
-  // case.resolved.toml, sensors.csv, energy.csv, crack_mid.csv,
-  // spectrum.csv, fields.pvd and 5 snapshots.
-  EXPECT_EQ(compared, 11u);
-  EXPECT_EQ(summary_numbers(a), summary_numbers(b));
-  EXPECT_FALSE(fs::exists(b / "checkpoint.bin.tmp"));
-}
+/// case.resolved.toml, sensors.csv, energy.csv, crack_mid.csv,
+/// spectrum.csv, fields.pvd and 5 snapshots.
+constexpr std::size_t kOutputFiles = 11;
 
 /// The uninterrupted reference run.
 fs::path reference(const std::string& name) {
@@ -93,7 +72,7 @@ TEST(Resume, AfterSigtermTheResumedRunIsBitIdentical) {
   const Json resumed = Json::parse(read(dir / "summary.json"));
   EXPECT_TRUE(resumed["complete"].get<bool>());
   EXPECT_EQ(resumed["checkpoint"]["resumed_at_step"], s["time"]["steps"]);
-  expect_same_outputs(ref, dir);
+  fdem::test::expect_same_outputs(ref, dir, kOutputFiles);
 }
 
 TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
@@ -120,7 +99,7 @@ TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
   // The killed run had written rows past its checkpoint (the next 64 KiB
   // came before the next checkpoint): the identity below needs them cut.
   EXPECT_GT(killed_at, resumed_at);
-  expect_same_outputs(ref, dir);
+  fdem::test::expect_same_outputs(ref, dir, kOutputFiles);
 }
 
 // Two signals in a row: the second ends fdem at once in the handler (or,

@@ -6,7 +6,8 @@ namespace fdem {
 
 /// Writes `content` to `path` through a temporary file in the same folder,
 /// fsync and rename: a reader sees the old file or the new one, never a
-/// mixture. Throws OutputError naming the file.
+/// mixture. A symbolic link at `path` is replaced, not followed (and one at
+/// the temporary file's path refused). Throws OutputError naming the file.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 }  // namespace fdem

@@ -17,20 +17,31 @@ namespace {
 constexpr std::size_t flush_bytes = 1 << 16;
 }
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns,
-                     CsvOpen open)
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
     : path_(path), columns_(columns.size()) {
-  const bool create = open == CsvOpen::create;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | (create ? O_CREAT | O_TRUNC : 0), 0644);
+  for (std::size_t i = 0; i < columns.size(); ++i) header_ += (i ? "," : "") + columns[i];
+  header_ += '\n';
+}
+
+void CsvWriter::open(CsvOpen how) {
+  const bool create = how == CsvOpen::create;
+  fd_ = ::open(path_.c_str(),
+               O_WRONLY | O_CLOEXEC | O_NOFOLLOW | (create ? O_CREAT | O_TRUNC : 0), 0644);
   if (fd_ < 0 && !create && errno == ENOENT)
-    throw InputError(path + ": missing; resuming needs the files the checkpoint was written with");
+    throw InputError(path_ + ": missing; resuming needs the files the checkpoint was written with");
   if (fd_ < 0)
-    throw OutputError("cannot " + std::string(create ? "create" : "reopen") + " '" + path +
-                      "': " + std::strerror(errno));
-  if (!create) return;
-  for (std::size_t i = 0; i < columns.size(); ++i) buffer_ += (i ? "," : "") + columns[i];
-  buffer_ += '\n';
-  flush();
+    throw OutputError("cannot " + std::string(create ? "create" : "reopen") + " '" + path_ +
+                      "': " + std::strerror(errno) +
+                      (errno == ELOOP ? " (a symbolic link: fdem follows none in its output folder)"
+                                      : ""));
+  if (create) {
+    buffer_ = header_;
+    flush();
+    return;
+  }
+  check_resumable();
+  if (::ftruncate(fd_, off_t(bytes_)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0)
+    throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
 CsvWriter::~CsvWriter() {
@@ -77,16 +88,21 @@ void CsvWriter::save(BinaryWriter& out) {
 }
 
 void CsvWriter::load(BinaryReader& in) {
-  const uint64_t keep = in.get<uint64_t>();
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0 || uint64_t(st.st_size) < keep)
-    throw InputError(path_ + ": shorter than the checkpoint records (" +
-                     std::to_string(st.st_size) + " of " + std::to_string(keep) +
-                     " bytes): it is not the file the checkpoint was written with");
-  if (::ftruncate(fd_, off_t(keep)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0)
-    throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
-  bytes_ = keep;
+  bytes_ = in.get<uint64_t>();
   buffer_.clear();
+}
+
+void CsvWriter::check_resumable() const {
+  struct stat st {};
+  if (::lstat(path_.c_str(), &st) != 0)
+    throw InputError(path_ + ": missing; resuming needs the files the checkpoint was written with");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path_ + ": not a regular file; resuming needs the files the checkpoint was "
+                     "written with");
+  if (uint64_t(st.st_size) < bytes_)
+    throw InputError(path_ + ": shorter than the checkpoint records (" +
+                     std::to_string(st.st_size) + " of " + std::to_string(bytes_) +
+                     " bytes): it is not the file the checkpoint was written with");
 }
 
 }  // namespace fdem

@@ -11,7 +11,7 @@ namespace fdem {
 /// How a CsvWriter opens its file.
 enum class CsvOpen {
   create,  ///< create or truncate the file and write the header row
-  resume,  ///< keep the file: load() then cuts it back to a checkpoint's rows
+  resume,  ///< keep the file, cut back to the rows of the checkpoint load() read
 };
 
 /// Rows are formatted into a private buffer and handed to the kernel with
@@ -20,17 +20,21 @@ enum class CsvOpen {
 /// (they read back to the same double).
 class CsvWriter {
  public:
-  /// Opens `path` (CsvOpen::create: creates or truncates it and writes the
-  /// header row; CsvOpen::resume: opens the existing file, unchanged until
-  /// load()). Throws OutputError naming the file, or InputError when the
-  /// file to resume is missing.
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns,
-            CsvOpen open = CsvOpen::create);
+  /// A writer of `path` with these columns; nothing is opened until open(),
+  /// so that a run can be refused before it touches its folder.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  /// Appends one row; its size must match the header.
+  /// Opens the file, never through a symbolic link at its path.
+  /// CsvOpen::create creates or truncates it and writes the header row;
+  /// CsvOpen::resume, after load(), cuts the existing file back to the
+  /// checkpoint's rows (check_resumable() first). Throws OutputError naming
+  /// the file, or InputError when the file to resume is missing or short.
+  void open(CsvOpen how);
+
+  /// Appends one row (after open()); its size must match the header.
   void row(const std::vector<double>& values);
   /// Writes the buffered rows to the file.
   void flush();
@@ -39,14 +43,17 @@ class CsvWriter {
   /// Flushes, fsyncs and writes the file's length in bytes (checkpoints):
   /// the rows up to there are on disk.
   void save(BinaryWriter& out);
-  /// Reads the length save() wrote and cuts the file back to it, so that
-  /// the rows after it are written again, once. Throws InputError naming
-  /// the file when it is shorter than that (it is not the file the
-  /// checkpoint was written with).
+  /// Reads the length save() wrote, before open(CsvOpen::resume) cuts the
+  /// file back to it, so that the rows after it are written again, once.
   void load(BinaryReader& in);
+  /// After load(): throws InputError naming the file when it is missing,
+  /// not a regular file, or shorter than the checkpoint records (it is not
+  /// the file the checkpoint was written with). Changes nothing.
+  void check_resumable() const;
 
  private:
   std::string path_;
+  std::string header_;  ///< the header row, with its newline
   int fd_ = -1;
   std::size_t columns_ = 0;
   std::string buffer_;

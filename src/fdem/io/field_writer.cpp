@@ -9,10 +9,29 @@ namespace fdem {
 
 FieldWriter::FieldWriter(const std::string& output_dir, const OutputSpec& spec)
     : dir_(output_dir), every_(std::size_t(spec.fields_every)), window_(spec.fields_window),
-      series_(output_dir + "/fields.pvd") {
+      series_(output_dir + "/fields.pvd") {}
+
+void FieldWriter::open() {
+  const std::filesystem::path folder = dir_ + "/fields";
   std::error_code ec;
-  std::filesystem::create_directories(dir_ + "/fields", ec);
-  if (ec) throw OutputError("cannot create '" + dir_ + "/fields': " + ec.message());
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(folder, ec)))
+    throw OutputError("'" + folder.string() +
+                      "' is a symbolic link: fdem writes its snapshots into a folder of the "
+                      "output folder and follows no link there");
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw OutputError("cannot create '" + folder.string() + "': " + ec.message());
+  if (!series_.files().empty()) series_.write();
+}
+
+void FieldWriter::check_resumable() const {
+  for (const std::string& file : series_.files()) {
+    const std::filesystem::path path = dir_ + "/" + file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec)))
+      throw InputError(path.string() +
+                       ": missing (or not a regular file); fields.pvd lists it, and resuming "
+                       "needs the snapshots the checkpoint was written with");
+  }
 }
 
 void FieldWriter::observe(const Simulation& sim) {

@@ -14,14 +14,23 @@ namespace fdem {
 /// (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
 class FieldWriter : public StepObserver {
  public:
-  /// `output_dir` must exist; the `fields` folder is created.
+  /// Writes into `output_dir`/fields once open() has created it.
   FieldWriter(const std::string& output_dir, const OutputSpec& spec);
+  /// Creates the `fields` folder (refusing a symbolic link there, with
+  /// OutputError), and after load() rewrites fields.pvd with the loaded
+  /// entries.
+  void open();
+  /// After load(): throws InputError naming the first snapshot that the
+  /// series lists and that is missing or not a regular file. Changes
+  /// nothing.
+  void check_resumable() const;
   void observe(const Simulation& sim) override;
   /// Number of snapshots written.
   std::size_t count() const { return count_; }
   /// Writes the snapshot count and the series (checkpoints).
   void save(BinaryWriter& out) const;
-  /// Reads what save() wrote; the snapshots after it are written again.
+  /// Reads what save() wrote (open() then rewrites fields.pvd); the
+  /// snapshots after it are written again.
   void load(BinaryReader& in);
 
  private:

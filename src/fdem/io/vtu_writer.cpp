@@ -86,7 +86,12 @@ void PvdSeries::load(BinaryReader& in) {
     time = in.get<double>();
     file = in.get_string();
   }
-  if (!entries_.empty()) write();
+}
+
+std::vector<std::string> PvdSeries::files() const {
+  std::vector<std::string> out;
+  for (const auto& entry : entries_) out.push_back(entry.second);
+  return out;
 }
 
 void PvdSeries::write() const {

@@ -34,13 +34,14 @@ class PvdSeries {
   void add(double t, const std::string& vtu_file);
   /// Writes the entries so far (checkpoints).
   void save(BinaryWriter& out) const;
-  /// Reads what save() wrote and rewrites the .pvd file with those entries
-  /// (when there are any).
+  /// Reads what save() wrote.
   void load(BinaryReader& in);
+  /// Rewrites the .pvd file with the entries so far.
+  void write() const;
+  /// The .vtu files of the entries, in order.
+  std::vector<std::string> files() const;
 
  private:
-  void write() const;
-
   std::string path_;
   std::vector<std::pair<double, std::string>> entries_;
 };

@@ -51,12 +51,12 @@ double difference(const FacePoint& up, const FacePoint& low, const double* w,
 }  // namespace
 
 CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
-                           const std::string& path, CsvOpen open)
+                           const std::string& path)
     : name_(crack.name),
       normal_(crack.normal),
       tangent_(crack.tangent),
       every_(every),
-      csv_(path, columns(pairs), open),
+      csv_(path, columns(pairs)),
       window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)) {
   if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
     throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");

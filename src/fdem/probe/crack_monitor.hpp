@@ -28,11 +28,14 @@ struct FacePoint {
 /// for the spectra.
 class CrackMonitor : public StepObserver {
  public:
-  /// `open` = CsvOpen::resume keeps the CSV file for load().
+  /// Places the pairs (InputError for a crack without a uniform part);
+  /// writes `path` once csv() is opened.
   CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
-               const std::string& path, CsvOpen open = CsvOpen::create);
+               const std::string& path);
   void observe(const Simulation& sim) override;
-  void flush() { csv_.flush(); }
+  /// Its CSV file: run_case opens it (CsvWriter::open) before the first
+  /// step, once the case is known to run, and flushes it.
+  CsvWriter& csv() { return csv_; }
 
   const std::string& name() const { return name_; }
   double fn_max() const { return fn_max_; }
@@ -54,7 +57,8 @@ class CrackMonitor : public StepObserver {
   /// Writes the maxima, the window samples and the length of the CSV file
   /// (checkpoints).
   void save(BinaryWriter& out);
-  /// Reads what save() wrote and cuts the CSV file back to its length.
+  /// Reads what save() wrote (open(CsvOpen::resume) then cuts
+  /// the CSV file back to its length).
   void load(BinaryReader& in);
 
  private:

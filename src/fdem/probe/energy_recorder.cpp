@@ -4,11 +4,10 @@
 
 namespace fdem {
 
-EnergyRecorder::EnergyRecorder(const std::string& path, CsvOpen open)
+EnergyRecorder::EnergyRecorder(const std::string& path)
     : csv_(path,
            {"t", "kinetic", "strain", "contact", "damping_dissipated", "friction_dissipated",
-            "external_work"},
-           open) {}
+            "external_work"}) {}
 
 void EnergyRecorder::observe(const Simulation& sim) {
   if (!sim.energy_step()) return;

@@ -13,10 +13,12 @@ namespace fdem {
 /// without contact surfaces.
 class EnergyRecorder : public StepObserver {
  public:
-  /// `open` = CsvOpen::resume keeps energy.csv for load().
-  explicit EnergyRecorder(const std::string& path, CsvOpen open = CsvOpen::create);
+  /// Writes `path`, energy.csv, once csv() is opened.
+  explicit EnergyRecorder(const std::string& path);
   void observe(const Simulation& sim) override;
-  void flush() { csv_.flush(); }
+  /// Its CSV file: run_case opens it (CsvWriter::open) before the first
+  /// step, once the case is known to run, and flushes it.
+  CsvWriter& csv() { return csv_; }
   /// The last row's balance.
   const EnergyBalance& last() const { return last_; }
   /// Largest balance error over the rows so far.
@@ -24,7 +26,8 @@ class EnergyRecorder : public StepObserver {
   /// Writes the last row, the largest error and the length of energy.csv
   /// (checkpoints).
   void save(BinaryWriter& out);
-  /// Reads what save() wrote and cuts energy.csv back to its length.
+  /// Reads what save() wrote (open(CsvOpen::resume) then cuts
+  /// energy.csv back to its length).
   void load(BinaryReader& in);
 
  private:

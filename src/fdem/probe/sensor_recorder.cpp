@@ -24,10 +24,10 @@ std::vector<std::string> columns(const std::vector<SensorPoint>& sensors) {
 
 }  // namespace
 
-SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path, CsvOpen open)
+SensorRecorder::SensorRecorder(const Simulation& sim, const std::string& path)
     : sensors_(locate_all(sim)),
       peak_vy_(sensors_.size(), 0.0),
-      csv_(path, columns(sensors_), open) {
+      csv_(path, columns(sensors_)) {
   for (const auto& s : sensors_)
     windows_.emplace_back(sim.config().analysis.window, s.every * sim.dt(), 2);
   row_.reserve(1 + 4 * sensors_.size());

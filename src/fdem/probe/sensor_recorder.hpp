@@ -17,10 +17,13 @@ namespace fdem {
 /// are also kept in memory for the spectra.
 class SensorRecorder : public StepObserver {
  public:
-  /// `open` = CsvOpen::resume keeps sensors.csv for load().
-  SensorRecorder(const Simulation& sim, const std::string& path, CsvOpen open = CsvOpen::create);
+  /// Locates the sensors (InputError for one outside the mesh); writes
+  /// `path`, sensors.csv, once csv() is opened.
+  SensorRecorder(const Simulation& sim, const std::string& path);
   void observe(const Simulation& sim) override;
-  void flush() { csv_.flush(); }
+  /// Its CSV file: run_case opens it (CsvWriter::open) before the first
+  /// step, once the case is known to run, and flushes it.
+  CsvWriter& csv() { return csv_; }
   /// Largest |v_y| seen so far at sensor i [m/s].
   double peak_vy(std::size_t i) const { return peak_vy_[i]; }
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
@@ -29,7 +32,8 @@ class SensorRecorder : public StepObserver {
   /// Writes the peaks, the window samples and the length of sensors.csv
   /// (checkpoints).
   void save(BinaryWriter& out);
-  /// Reads what save() wrote and cuts sensors.csv back to its length.
+  /// Reads what save() wrote (open(CsvOpen::resume) then cuts
+  /// sensors.csv back to its length).
   void load(BinaryReader& in);
 
  private:

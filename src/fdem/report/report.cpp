@@ -5,9 +5,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/folder_lock.hpp"
+#include "fdem/io/run_folder.hpp"
 
 extern char** environ;
 
@@ -29,6 +32,23 @@ fs::path find_script() {
                    source.string() + " and " + beside.string() + ")");
 }
 
+/// The locks of `dir` and of each run folder directly in it (the points of
+/// a sweep), which the report writes into too; each throws InputError when
+/// a run or a sweep is writing there.
+std::vector<std::unique_ptr<FolderLock>> lock_report_folders(const fs::path& dir) {
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  locks.push_back(std::make_unique<FolderLock>(dir.string()));
+  refuse_output_links(dir.string());
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    if (!e.is_directory(ec) || e.is_symlink(ec) || !fs::exists(lock_file_path(e.path().string())))
+      continue;
+    locks.push_back(std::make_unique<FolderLock>(e.path().string()));
+    refuse_output_links(e.path().string());
+  }
+  return locks;
+}
+
 }  // namespace
 
 int write_report(const std::string& output_dir) {
@@ -39,6 +59,7 @@ int write_report(const std::string& output_dir) {
                      " not found: install python3, python3-numpy and python3-matplotlib "
                      "(apt-get install python3-numpy python3-matplotlib)");
   const std::string script = find_script().string();
+  const auto locks = lock_report_folders(output_dir);
   std::vector<std::string> args = {report_python, script, output_dir};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

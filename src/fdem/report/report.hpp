@@ -16,8 +16,11 @@ inline constexpr const char* report_python = "/usr/bin/python3";
 /// the script's docstring for the figures). Returns the script's exit
 /// status: 0, or 2 when `output_dir` is neither a run nor a sweep folder
 /// or numpy/matplotlib are missing (the message says what to install).
-/// Throws InputError when `output_dir` is not a folder or Python or the
-/// script cannot be found.
+/// Throws InputError when `output_dir` is not a folder, Python or the
+/// script cannot be found, or a run or a sweep is writing `output_dir` or
+/// a run folder directly in it (the report holds their locks, FolderLock,
+/// while it draws); OutputError when one of the report's outputs there is
+/// a symbolic link (refuse_output_links).
 int write_report(const std::string& output_dir);
 
 }  // namespace fdem

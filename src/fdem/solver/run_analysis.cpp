@@ -48,6 +48,7 @@ void write_spectrum(const std::string& path, const std::vector<SensorPoint>& sen
   for (const auto& s : sensors) columns.push_back(s.name + ".vy_amp");
   for (const auto& s : sensors) columns.push_back(s.name + ".vx_amp");
   CsvWriter csv(path, columns);
+  csv.open(CsvOpen::create);
   std::vector<double> row;
   for (std::size_t k = 0; k < vy[0].size(); ++k) {
     row.assign(1, vy[0].frequency(k));

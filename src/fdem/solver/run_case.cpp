@@ -20,7 +20,9 @@
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/checkpoint.hpp"
 #include "fdem/io/field_writer.hpp"
+#include "fdem/io/folder_lock.hpp"
 #include "fdem/io/progress.hpp"
+#include "fdem/io/run_folder.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 #include "fdem/probe/crack_monitor.hpp"
 #include "fdem/probe/energy_recorder.hpp"
@@ -74,10 +76,17 @@ struct RunState {
   std::optional<RunAnalysis> analysis;  ///< complete runs only
   MeshStats mesh;
   bool meshed = false;
+  Clock::time_point start = Clock::now();  ///< when this process began the run
+  double earlier_s = 0;      ///< wall time of the earlier segments of a resumed run [s]
   double wall_s = 0;         ///< this run's wall time, earlier segments of a resumed run included
-  bool outputs_started = false;  ///< summary.json may be written (after a resume: once loaded)
+  bool outputs_started = false;  ///< the folder is this run's: summary.json may be written
   bool interrupted = false;
+  uint64_t fingerprint = 0;  ///< of the resolved case (checkpoint_fingerprint)
   CheckpointLog checkpoints;
+  /// The element-loop variants (Simulation::simd) of the run's segments in
+  /// order, one entry per change: more than one means the outputs are no
+  /// longer bit for bit those of an uninterrupted run.
+  std::vector<std::string> simd_variants;
 };
 
 Json summary(const Case& c, const RunState& r, bool complete, const std::string& error) {
@@ -175,14 +184,15 @@ Json summary(const Case& c, const RunState& r, bool complete, const std::string&
                      {"writes", k.writes},
                      {"bytes", k.bytes},
                      {"write_s", k.write_s},
-                     {"resumed_at_step", k.resumed_at ? Json(*k.resumed_at) : Json()}};
+                     {"resumed_at_step", k.resumed_at ? Json(*k.resumed_at) : Json()},
+                     {"simd_variants", r.simd_variants}};
   return j;
 }
 
 void flush_all(RunState& r) {
-  if (r.sensors) r.sensors->flush();
-  if (r.energy) r.energy->flush();
-  for (auto& m : r.monitors) m->flush();
+  if (r.sensors) r.sensors->csv().flush();
+  if (r.energy) r.energy->csv().flush();
+  for (auto& m : r.monitors) m->csv().flush();
 }
 
 void write_summary(const std::string& dir, const Case& c, const RunState& r, bool complete,
@@ -191,14 +201,15 @@ void write_summary(const std::string& dir, const Case& c, const RunState& r, boo
 }
 
 // The checkpoint's payload, in order: the case file's folder (for
-// read_resume_case), the wall time so far, the mesh sizes, then each part's
-// state as its save() writes it.
-void save_checkpoint(const std::string& dir, const Case& c, RunState& r, uint64_t fingerprint,
-                     double wall_s) {
+// read_resume_case), the wall time so far, the element-loop variants so
+// far, the mesh sizes, then each part's state as its save() writes it.
+void save_checkpoint(const std::string& dir, const Case& c, RunState& r, double wall_s) {
   const auto start = Clock::now();
   BinaryWriter w;
   w.put(std::filesystem::absolute(c.base_dir).string());
   w.put(wall_s);
+  w.put(uint64_t(r.simd_variants.size()));
+  for (const std::string& v : r.simd_variants) w.put(v);
   w.put(uint64_t(r.sim->mesh().node_count()));
   w.put(uint64_t(r.sim->mesh().element_count()));
   r.sim->save_state(w);
@@ -208,17 +219,34 @@ void save_checkpoint(const std::string& dir, const Case& c, RunState& r, uint64_
   for (auto& m : r.monitors) m->save(w);
   w.put(r.fields != nullptr);
   if (r.fields) r.fields->save(w);
-  r.checkpoints.bytes = write_checkpoint(checkpoint_path(dir), fingerprint, w.bytes());
+  r.checkpoints.bytes = write_checkpoint(checkpoint_path(dir), r.fingerprint, w.bytes());
   r.checkpoints.writes++;
   r.checkpoints.write_s += seconds_since(start);
 }
 
-/// Reads what save_checkpoint() wrote into a run set up from the same case;
-/// returns the wall time of the earlier segments.
+/// Reads what save_checkpoint() wrote into a run set up from the same case
+/// (nothing is written: prepare() runs it before the folder is touched);
+/// returns the wall time of the earlier segments. Warns when this process
+/// runs another element-loop variant than the checkpoint's.
 double load_checkpoint(const std::string& path, const Checkpoint& k, RunState& r) {
   BinaryReader in(k.payload, path);
   in.get_string();  // the case file's folder: read_resume_case uses it
   const double wall_s = in.get<double>();
+  r.simd_variants.clear();
+  for (uint64_t i = 0, n = in.get<uint64_t>(); i < n; ++i)
+    r.simd_variants.push_back(in.get_string());
+  if (r.simd_variants.empty()) in.fail("it records no element-loop variant");
+  if (r.simd_variants.back() != r.sim->simd()) {
+    std::fprintf(stderr,
+                 "fdem: warning: the checkpoint was written by the '%s' element loop and this "
+                 "process runs '%s' (another CPU, or FDEM_SIMD): the two round differently, so "
+                 "from here on the outputs are no longer bit for bit those of an uninterrupted "
+                 "run (summary.json lists checkpoint.simd_variants); resume with "
+                 "FDEM_SIMD=%s on a CPU that has it to keep them identical\n",
+                 r.simd_variants.back().c_str(), r.sim->simd().c_str(),
+                 r.simd_variants.back().c_str());
+    r.simd_variants.push_back(r.sim->simd());
+  }
   in.expect(r.sim->mesh().node_count(), "mesh nodes");
   in.expect(r.sim->mesh().element_count(), "mesh elements");
   r.sim->restore_state(in);
@@ -233,12 +261,13 @@ double load_checkpoint(const std::string& path, const Checkpoint& k, RunState& r
   return wall_s;
 }
 
-void simulate(const Case& c, const RunOptions& o, RunState& r) {
-  const auto start = Clock::now();
-  const uint64_t fingerprint = checkpoint_fingerprint(o.resolved_toml);
-  // Read (and verify) the checkpoint before meshing: a refused one costs nothing.
+/// Sets the run up without writing anything: every check that can refuse
+/// the case (mesh, limits, time step, boundaries, sensors, monitors,
+/// sampling, output size) and, for a resume, the checkpoint loaded and the
+/// files it needs checked. A case refused here leaves its folder as it was.
+void prepare(const Case& c, const RunOptions& o, RunState& r) {
   std::optional<Checkpoint> resume;
-  if (o.resume) resume = read_checkpoint(checkpoint_path(o.output_dir), fingerprint);
+  if (o.resume) resume = read_checkpoint(checkpoint_path(o.output_dir), r.fingerprint);
   check_planned_mesh(c);
   Mesh mesh = build_mesh(c);
   check_mesh_size(c, mesh);
@@ -247,15 +276,15 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   r.sim = std::make_unique<Simulation>(c, std::move(mesh));
   Simulation& sim = *r.sim;
   check_output_size(sim);
-  const CsvOpen open = resume ? CsvOpen::resume : CsvOpen::create;
-  r.sensors = std::make_unique<SensorRecorder>(sim, o.output_dir + "/sensors.csv", open);
-  r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv", open);
+  r.simd_variants = {sim.simd()};
+  r.sensors = std::make_unique<SensorRecorder>(sim, o.output_dir + "/sensors.csv");
+  r.energy = std::make_unique<EnergyRecorder>(o.output_dir + "/energy.csv");
   sim.add_observer(r.sensors.get());
   sim.add_observer(r.energy.get());
   for (const CrackFaces& crack : sim.mesh().cracks) {
     r.monitors.push_back(std::make_unique<CrackMonitor>(
         sim, crack, c.monitors.crack_pairs, c.monitors.every,
-        o.output_dir + "/crack_" + crack.name + ".csv", open));
+        o.output_dir + "/crack_" + crack.name + ".csv"));
     sim.add_observer(r.monitors.back().get());
   }
   check_analysis(c, sim.dt(), !r.monitors.empty());
@@ -263,10 +292,29 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
     r.fields = std::make_unique<FieldWriter>(o.output_dir, c.output);
     sim.add_observer(r.fields.get());
   }
-  const double earlier_s =
-      resume ? load_checkpoint(checkpoint_path(o.output_dir), *resume, r) : 0.0;
-  r.outputs_started = true;
-  const auto wall = [&] { return earlier_s + seconds_since(start); };
+  if (!resume) return;
+  r.earlier_s = load_checkpoint(checkpoint_path(o.output_dir), *resume, r);
+  r.sensors->csv().check_resumable();
+  r.energy->csv().check_resumable();
+  for (auto& m : r.monitors) m->csv().check_resumable();
+  if (r.fields) r.fields->check_resumable();
+}
+
+/// Opens the output files: created for a fresh run, cut back to the
+/// checkpoint's rows for a resumed one.
+void open_outputs(const RunOptions& o, RunState& r) {
+  const CsvOpen how = o.resume ? CsvOpen::resume : CsvOpen::create;
+  r.sensors->csv().open(how);
+  r.energy->csv().open(how);
+  for (auto& m : r.monitors) m->csv().open(how);
+  if (r.fields) r.fields->open();
+}
+
+/// Steps the prepared run to its end or to an interrupt, with checkpoints,
+/// then analyses a complete run.
+void simulate(const Case& c, const RunOptions& o, RunState& r) {
+  Simulation& sim = *r.sim;
+  const auto wall = [&] { return r.earlier_s + seconds_since(r.start); };
   write_summary(o.output_dir, c, r, false, "");
   Progress progress(sim.total_steps(), sim.dt(), !o.quiet, sim.step_index());
   const double every = c.output.checkpoint_every;
@@ -277,7 +325,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
       progress.update(sim.step_index());
       if (interrupt_signal() != 0) break;
       if (every > 0 && seconds_since(last_checkpoint) >= every) {
-        save_checkpoint(o.output_dir, c, r, fingerprint, wall());
+        save_checkpoint(o.output_dir, c, r, wall());
         last_checkpoint = Clock::now();
       }
     }
@@ -287,7 +335,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
     throw;
   }
   progress.finish();
-  save_checkpoint(o.output_dir, c, r, fingerprint, wall());
+  save_checkpoint(o.output_dir, c, r, wall());
   r.interrupted = sim.step_index() < sim.total_steps();
   if (!r.interrupted)
     r.analysis = analyse_run(c.analysis, *r.sensors, r.monitors, o.output_dir + "/spectrum.csv");
@@ -327,15 +375,23 @@ int run_case(const Case& c, const RunOptions& o) {
                  "of 1)\n",
                  o.threads, processors);
   RunState r;
-  r.outputs_started = !o.resume;
+  r.fingerprint = checkpoint_fingerprint(o.resolved_toml);
+  // Held to the end, past the error handling that may write summary.json.
+  std::optional<FolderLock> lock;
   try {
+    check_folder_unlocked(o.output_dir);  // a second writer is refused at once
+    prepare(c, o, r);
     std::error_code ec;
     std::filesystem::create_directories(o.output_dir, ec);
     if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());
+    lock.emplace(o.output_dir);
+    refuse_output_links(o.output_dir);
     if (!o.resume) {
+      remove_earlier_run(o.output_dir);
       write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);
-      write_summary(o.output_dir, c, r, false, "");
     }
+    open_outputs(o, r);
+    r.outputs_started = true;
     simulate(c, o, r);
     write_summary(o.output_dir, c, r, !r.interrupted, "");
     if (!r.interrupted) return exit_ok;
@@ -354,9 +410,9 @@ int run_case(const Case& c, const RunOptions& o) {
     const std::string message = status == exit_bad_input ? with_source(c.source, e.what()) : e.what();
     std::fprintf(stderr, "fdem: %s\n", message.c_str());
     // Flush what was recorded so the files end on whole rows, then mark
-    // the summary incomplete (unless a refused checkpoint stopped a resume
-    // before it changed anything). Writing may itself fail (full disk):
-    // the first error is the one reported.
+    // the summary incomplete (unless the case was refused before the run
+    // touched its folder). Writing may itself fail (full disk): the first
+    // error is the one reported.
     try {
       flush_all(r);
       if (r.outputs_started) write_summary(o.output_dir, c, r, false, message);

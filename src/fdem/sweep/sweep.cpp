@@ -10,6 +10,7 @@
 #include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/case.hpp"
+#include "fdem/io/folder_lock.hpp"
 #include "fdem/solver/run_case.hpp"
 #include "fdem/sweep/sweep_table.hpp"
 
@@ -64,8 +65,10 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
   }
 
   std::error_code ec;
+  check_folder_unlocked(output_dir);
   fs::create_directories(output_dir, ec);
   if (ec) throw OutputError("cannot create output folder '" + output_dir + "': " + ec.message());
+  const FolderLock lock(output_dir);  // one sweep a folder; each point's run locks its own
   const std::string table_path = output_dir + "/sweep.csv";
   SweepTable table(sweep);
   write_file_atomic(table_path, table.csv());
@@ -93,7 +96,6 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
       options.resume = resumable(dir, resolved[i]);
       std::fprintf(stderr, "%s: %s\n", tag.c_str(),
                    options.resume ? "resuming from its checkpoint" : "running");
-      if (!options.resume) fs::remove_all(dir, ec);
       status = run_case(cases[i], options);
       if (status == exit_interrupted) {
         write_file_atomic(table_path, table.csv());
@@ -101,7 +103,9 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
                      sweep.points[i].id.c_str());
         return status;
       }
-      summary = read_summary(dir);
+      // A point refused before it touched its folder leaves an earlier
+      // run's summary there, which is not this point's.
+      summary = read_text(dir / "case.resolved.toml") == resolved[i] ? read_summary(dir) : Json();
       if (status != exit_ok) {
         std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);
         ++failed;

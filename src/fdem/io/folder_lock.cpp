@@ -1,0 +1,78 @@
+#include "fdem/io/folder_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "fdem/core/error.hpp"
+#include "fdem/io/write_all.hpp"
+
+namespace fdem {
+
+namespace {
+
+/// The pid the lock file names, as text ("" when it names none).
+std::string holder(int fd) {
+  char text[32] = {};
+  const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+  std::string pid(text, n > 0 ? std::size_t(n) : 0);
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  const bool digits = !pid.empty() && pid.find_first_not_of("0123456789") == std::string::npos;
+  return digits ? pid : "";
+}
+
+InputError held(const std::string& dir, int fd) {
+  const std::string pid = holder(fd);
+  return InputError("output folder '" + dir + "' is being written by another fdem process" +
+                    (pid.empty() ? "" : " (pid " + pid + ")") +
+                    ": one folder takes one writer at a time; wait for it to finish, or give "
+                    "another folder with -o");
+}
+
+}  // namespace
+
+std::string lock_file_path(const std::string& dir) { return dir + "/fdem.lock"; }
+
+void check_folder_unlocked(const std::string& dir) {
+  const int fd = ::open(lock_file_path(dir).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;  // no lock file: nobody has locked the folder
+  const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  if (!free && errno == EWOULDBLOCK) {
+    const InputError error = held(dir, fd);
+    ::close(fd);
+    throw error;
+  }
+  ::close(fd);  // releases the probe's lock
+}
+
+FolderLock::FolderLock(const std::string& dir) {
+  const std::string path = lock_file_path(dir);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw OutputError("cannot create the lock file '" + path + "': " + std::strerror(errno) +
+                      (errno == ELOOP ? " (it is a symbolic link; fdem follows none in its "
+                                        "output folder)"
+                                      : ""));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int why = errno;
+    if (why == EWOULDBLOCK) {
+      const InputError error = held(dir, fd_);
+      ::close(fd_);
+      throw error;
+    }
+    ::close(fd_);
+    throw OutputError("cannot lock '" + path + "': " + std::strerror(why));
+  }
+  // The pid is for the message of a refused second writer; a failure to
+  // write it loses only that.
+  if (::ftruncate(fd_, 0) == 0) write_all(fd_, std::to_string(::getpid()) + "\n");
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace fdem

@@ -1,0 +1,108 @@
+#include "fdem/io/run_folder.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "fdem/core/error.hpp"
+
+namespace fdem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// fields/fields_<step>.vtu, as FieldWriter names them.
+bool is_snapshot(std::string_view name) {
+  if (name.ends_with(".tmp")) name.remove_suffix(4);
+  return name.starts_with("fields_") && name.ends_with(".vtu") && name.size() > 11 &&
+         std::all_of(name.begin() + 7, name.end() - 4, [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// figures/<name>.png, as fdem report names them.
+bool is_figure(std::string_view name) {
+  if (name.ends_with(".tmp")) name.remove_suffix(4);
+  return name.ends_with(".png");
+}
+
+/// A folder of a run folder that holds fdem's files, with the test of the
+/// names that are fdem's inside it.
+struct Subfolder {
+  const char* name;
+  bool (*owns)(std::string_view);
+};
+constexpr std::array<Subfolder, 2> kSubfolders{{{"fields", is_snapshot}, {"figures", is_figure}}};
+
+bool is_link(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_symlink(fs::symlink_status(p, ec));
+}
+
+OutputError link_error(const fs::path& p) {
+  return OutputError("'" + p.string() +
+                     "' is a symbolic link: fdem writes its outputs as files of the output "
+                     "folder and follows no link there; remove the link, or give another "
+                     "folder with -o");
+}
+
+/// Calls `visit` with each of fdem's entries in `dir`: the outputs, the
+/// subfolders, then the files of each subfolder that is a real folder.
+template <typename Visit>
+void for_each_output(const fs::path& dir, Visit visit) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
+    if (is_run_output(e.path().filename().string())) visit(e.path());
+  for (const Subfolder& sub : kSubfolders) {
+    const fs::path folder = dir / sub.name;
+    const fs::file_status status = fs::symlink_status(folder, ec);
+    if (!fs::exists(status)) continue;
+    visit(folder);
+    if (!fs::is_directory(status)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+      if (sub.owns(e.path().filename().string())) visit(e.path());
+  }
+}
+
+}  // namespace
+
+bool is_run_output(const std::string& file) {
+  std::string_view name = file;
+  if (name.ends_with(".tmp")) name.remove_suffix(4);
+  constexpr std::array<std::string_view, 8> kFiles{
+      "case.resolved.toml", "summary.json", "sensors.csv", "energy.csv",
+      "spectrum.csv",       "checkpoint.bin", "fields.pvd", "index.html"};
+  if (std::find(kFiles.begin(), kFiles.end(), name) != kFiles.end()) return true;
+  if (!name.starts_with("crack_") || !name.ends_with(".csv") || name.size() <= 10) return false;
+  return std::all_of(name.begin() + 6, name.end() - 4, [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-';
+  });
+}
+
+void refuse_output_links(const std::string& dir) {
+  for_each_output(dir, [](const fs::path& p) {
+    if (is_link(p)) throw link_error(p);
+  });
+}
+
+void remove_earlier_run(const std::string& dir) {
+  std::vector<fs::path> files;
+  for_each_output(dir, [&](const fs::path& p) {
+    if (!fs::is_directory(fs::symlink_status(p))) files.push_back(p);
+  });
+  for (const fs::path& p : files) {
+    std::error_code ec;
+    fs::remove(p, ec);
+    if (ec) throw OutputError("cannot remove '" + p.string() + "' of the earlier run: " + ec.message());
+  }
+  for (const Subfolder& sub : kSubfolders) {
+    std::error_code ec;
+    const fs::path folder = fs::path(dir) / sub.name;
+    if (fs::is_directory(fs::symlink_status(folder, ec)) && fs::is_empty(folder, ec))
+      fs::remove(folder, ec);
+  }
+}
+
+}  // namespace fdem

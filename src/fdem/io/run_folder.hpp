@@ -1,0 +1,32 @@
+#pragma once
+/// \file What a run may find and change in its output folder (SPEC 3.3,
+/// docs/output-folders.md): fdem's own file names, never anything else.
+#include <string>
+
+namespace fdem {
+
+/// Whether `name`, a file directly in a run folder, is one that fdem run
+/// or fdem report writes: case.resolved.toml, summary.json, sensors.csv,
+/// energy.csv, spectrum.csv, checkpoint.bin, fields.pvd, index.html,
+/// crack_<name>.csv, and the `.tmp` file of each that an atomic write
+/// leaves behind when it is killed. (The lock file, fdem.lock, is not
+/// one: it outlives every run.)
+bool is_run_output(const std::string& name);
+
+/// Throws OutputError naming the path when one of fdem's outputs in `dir`
+/// (is_run_output, the folders fields/ and figures/ and the files in them)
+/// is a symbolic link: fdem writes its outputs as files of the folder and
+/// follows no link there, so that a planted link cannot send a write
+/// elsewhere. Changes nothing. A missing `dir` passes.
+void refuse_output_links(const std::string& dir);
+
+/// Before a fresh (not resumed) run into `dir`: removes the outputs of an
+/// earlier run there, so that none of them is taken for this run's
+/// (a crack_<name>.csv of a crack this case lacks, snapshots, an old
+/// report): the files is_run_output names, fields/fields_<step>.vtu and
+/// figures/*.png, then fields/ and figures/ when that empties them.
+/// Anything else in the folder stays. Call refuse_output_links() first.
+/// Throws OutputError naming a file it cannot remove.
+void remove_earlier_run(const std::string& dir);
+
+}  // namespace fdem
