@@ -78,23 +78,23 @@ TEST(OutputErrors, AReadOnlyOutputFolderExits4NamingTheFile) {
   ASSERT_TRUE(fsys.make_read_only());
   const auto r = fdem("run " + kCracked + " -o " + fsys.dir().string() + " --quiet");
   EXPECT_EQ(r.status, 4) << r.err;
-  EXPECT_NE(r.err.find((fsys.dir() / "case.resolved.toml").string()), std::string::npos) << r.err;
+  // The first file a run writes is its folder's lock (docs/output-folders.md).
+  EXPECT_NE(r.err.find((fsys.dir() / "fdem.lock").string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
 }
 
-TEST(OutputErrors, AFullDeviceExits4NamingTheFile) {
-  const fs::path dir = fdem::test::scratch_dir("fdem_out_dev_full");
-  fs::create_directories(dir);
-  fs::create_symlink("/dev/full", dir / "energy.csv");
-  const auto r = fdem("run " + kCracked + " -o " + dir.string() + " --quiet");
+TEST(OutputErrors, ADiskFullAtTheFirstOutputExits4NamingTheFile) {
+  // One free page of 4 KiB: the lock file takes it, case.resolved.toml finds
+  // none. (A link to /dev/full, the old way to test this, is now refused as
+  // a link: OutputFolder.OutputsAreNeverWrittenThroughASymbolicLink.)
+  Tmpfs fsys("fdem_out_full_at_start", "size=64k");
+  if (!fsys.mounted()) GTEST_SKIP() << "mounting a tmpfs is not allowed here";
+  std::ofstream(fsys.dir() / "filler") << std::string(60 * 1024, 'x');
+  const auto r = fdem("run " + kCracked + " -o " + fsys.dir().string() + " --quiet");
   EXPECT_EQ(r.status, 4) << r.err;
-  EXPECT_NE(r.err.find("'" + (dir / "energy.csv").string() + "'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((fsys.dir() / "case.resolved.toml").string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
-  // What was written before stays readable: the summary says why.
-  const auto s = nlohmann::json::parse(read(dir / "summary.json"));
-  EXPECT_FALSE(s["complete"].get<bool>());
-  EXPECT_NE(s["error"].get<std::string>().find("energy.csv"), std::string::npos);
-  expect_whole_rows(dir);
+  expect_whole_rows(fsys.dir());
 }
 
 TEST(OutputErrors, ADiskFullMidRunExits4AndLeavesWholeRows) {

@@ -275,7 +275,8 @@ TEST(OutputFolder, ResumingWithAnotherElementLoopWarnsAndTheSummarySaysSo) {
 
 TEST(OutputFolder, ASigtermPendingAtStartUpStopsTheRunCleanly) {
   // Started with SIGTERM blocked and already pending (a parent's mask
-  // survives exec), fdem must take it as soon as its handler is in place.
+  // survives exec), fdem must take it as soon as its handler is in place:
+  // before the first step, so it stops without touching the folder.
   const fs::path dir = fdem::test::scratch_dir("fdem_early_sigterm");
   std::vector<std::string> words{FDEM_EXE, "run", kCracked, "-o", dir.string(), "--quiet"};
   std::vector<char*> argv;
@@ -295,7 +296,7 @@ TEST(OutputFolder, ASigtermPendingAtStartUpStopsTheRunCleanly) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_TRUE(Json::parse(read(dir / "summary.json"))["interrupted"].get<bool>());
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(OutputFolder, AnEmptyOutputPathOrAFullStandardOutputIsAnError) {

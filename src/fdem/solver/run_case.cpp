@@ -381,6 +381,13 @@ int run_case(const Case& c, const RunOptions& o) {
   try {
     check_folder_unlocked(o.output_dir);  // a second writer is refused at once
     prepare(c, o, r);
+    if (const int signal = interrupt_signal(); signal != 0) {
+      // Asked to stop before the first step: nothing to save, and the
+      // folder (an earlier run, or a checkpoint to resume) stays as it was.
+      std::fprintf(stderr, "fdem: interrupted by %s before the run started; '%s' is unchanged\n",
+                   signal == SIGINT ? "SIGINT" : "SIGTERM", o.output_dir.c_str());
+      return exit_interrupted;
+    }
     std::error_code ec;
     std::filesystem::create_directories(o.output_dir, ec);
     if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());

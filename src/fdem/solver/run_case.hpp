@@ -36,7 +36,11 @@ Case read_resume_case(const std::string& output_dir, std::string* resolved);
 /// it, and its outputs are bit for bit those of a run never interrupted
 /// (timings aside). After SIGINT or SIGTERM (install_interrupt_handlers)
 /// the current step finishes, the checkpoint and every output are written,
-/// and summary.json says "complete": false, "interrupted": true. Returns
+/// and summary.json says "complete": false, "interrupted": true; a signal
+/// that comes before the first step (while the case is checked and meshed)
+/// leaves the folder untouched. Nothing is written to the folder before
+/// every check of the case has passed and its lock (FolderLock) is held; a
+/// fresh run then removes the earlier run's files (remove_earlier_run). Returns
 /// the exit status of SPEC 3.1 (0, 2 bad input or a refused checkpoint, 3
 /// unstable, 4 unwritable output, 130 interrupted) after printing the
 /// message to stderr.
