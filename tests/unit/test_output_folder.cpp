@@ -202,7 +202,7 @@ TEST(OutputFolder, AFreshRunRemovesTheEarlierRunsOutputsAndNothingElse) {
   fdem::test::expect_same_outputs(lone, dir, 4);
 }
 
-TEST(OutputFolder, OutputsAreNeverWrittenThroughASymbolicLink) {
+TEST(OutputFolder, OutputsAreNeverWrittenThroughASymbolicLinkOrOverAForeignEntry) {
   const fs::path base = fdem::test::scratch_dir("fdem_links");
   fs::create_directories(base / "elsewhere");
   const fs::path victim = base / "victim.txt";
@@ -223,6 +223,16 @@ TEST(OutputFolder, OutputsAreNeverWrittenThroughASymbolicLink) {
   expect_refused(fdem("run " + kCracked + " -o " + rerun.string() + " --quiet"), 4, snap.string());
   EXPECT_EQ(read(victim), "precious\n");
   EXPECT_TRUE(fs::is_empty(base / "elsewhere"));
+  // Nor over something that is not what fdem writes there, which stays.
+  const fs::path odd = base / "odd";
+  fs::create_directories(odd / "sensors.csv");
+  expect_refused(fdem("run " + kCracked + " -o " + odd.string() + " --quiet"), 4,
+                 (odd / "sensors.csv").string());
+  fs::remove(odd / "sensors.csv");
+  std::ofstream(odd / "fields") << "a file\n";
+  expect_refused(fdem("run " + kCracked + " -o " + odd.string() + " --quiet"), 4,
+                 (odd / "fields").string());
+  EXPECT_EQ(read(odd / "fields"), "a file\n");
 }
 
 TEST(OutputFolder, ClosedStandardStreamsNeverLandInOutputFiles) {

@@ -36,11 +36,6 @@ struct Subfolder {
 };
 constexpr std::array<Subfolder, 2> kSubfolders{{{"fields", is_snapshot}, {"figures", is_figure}}};
 
-bool is_link(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_symlink(fs::symlink_status(p, ec));
-}
-
 OutputError link_error(const fs::path& p) {
   return OutputError("'" + p.string() +
                      "' is a symbolic link: fdem writes its outputs as files of the output "
@@ -81,16 +76,25 @@ bool is_run_output(const std::string& file) {
   });
 }
 
-void refuse_output_links(const std::string& dir) {
+void refuse_unsafe_outputs(const std::string& dir) {
   for_each_output(dir, [](const fs::path& p) {
-    if (is_link(p)) throw link_error(p);
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(p, ec);
+    if (fs::is_symlink(status)) throw link_error(p);
+    const std::string name = p.filename().string();
+    const bool folder = std::any_of(kSubfolders.begin(), kSubfolders.end(),
+                                    [&](const Subfolder& sub) { return name == sub.name; });
+    if (folder ? !fs::is_directory(status) : !fs::is_regular_file(status))
+      throw OutputError("'" + p.string() + "' is not a " + (folder ? "folder" : "regular file") +
+                        ", and fdem writes one of its outputs by that name; move it away, or "
+                        "give another folder with -o");
   });
 }
 
 void remove_earlier_run(const std::string& dir) {
   std::vector<fs::path> files;
   for_each_output(dir, [&](const fs::path& p) {
-    if (!fs::is_directory(fs::symlink_status(p))) files.push_back(p);
+    if (fs::is_regular_file(fs::symlink_status(p))) files.push_back(p);
   });
   for (const fs::path& p : files) {
     std::error_code ec;

@@ -15,17 +15,19 @@ bool is_run_output(const std::string& name);
 
 /// Throws OutputError naming the path when one of fdem's outputs in `dir`
 /// (is_run_output, the folders fields/ and figures/ and the files in them)
-/// is a symbolic link: fdem writes its outputs as files of the folder and
-/// follows no link there, so that a planted link cannot send a write
-/// elsewhere. Changes nothing. A missing `dir` passes.
-void refuse_output_links(const std::string& dir);
+/// is a symbolic link, or is not a regular file (fields/ and figures/: not
+/// a folder): fdem writes its outputs as files of the folder and follows
+/// no link there, so that a planted link cannot send a write elsewhere,
+/// and it removes nothing it did not write. Changes nothing. A missing
+/// `dir` passes.
+void refuse_unsafe_outputs(const std::string& dir);
 
 /// Before a fresh (not resumed) run into `dir`: removes the outputs of an
 /// earlier run there, so that none of them is taken for this run's
 /// (a crack_<name>.csv of a crack this case lacks, snapshots, an old
 /// report): the files is_run_output names, fields/fields_<step>.vtu and
 /// figures/*.png, then fields/ and figures/ when that empties them.
-/// Anything else in the folder stays. Call refuse_output_links() first.
+/// Anything else in the folder stays. Call refuse_unsafe_outputs() first.
 /// Throws OutputError naming a file it cannot remove.
 void remove_earlier_run(const std::string& dir);
 

@@ -392,7 +392,7 @@ int run_case(const Case& c, const RunOptions& o) {
     std::filesystem::create_directories(o.output_dir, ec);
     if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());
     lock.emplace(o.output_dir);
-    refuse_output_links(o.output_dir);
+    refuse_unsafe_outputs(o.output_dir);
     if (!o.resume) {
       remove_earlier_run(o.output_dir);
       write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);
