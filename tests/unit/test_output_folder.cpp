@@ -200,6 +200,12 @@ TEST(OutputFolder, AFreshRunRemovesTheEarlierRunsOutputsAndNothingElse) {
   EXPECT_EQ(read(dir / "notes.txt"), "mine\n");
   // case.resolved.toml, sensors.csv, energy.csv and spectrum.csv: the lone run's.
   fdem::test::expect_same_outputs(lone, dir, 4);
+  // A folder that holds no earlier run loses nothing, even by fdem's names.
+  const fs::path own = fdem::test::scratch_dir("fdem_rerun_own");
+  fs::create_directories(own);
+  std::ofstream(own / "index.html") << "my page\n";
+  ASSERT_EQ(fdem("run " + kPlate + " -o " + own.string() + " --quiet").status, 0);
+  EXPECT_EQ(read(own / "index.html"), "my page\n");
 }
 
 TEST(OutputFolder, OutputsAreNeverWrittenThroughASymbolicLinkOrOverAForeignEntry) {

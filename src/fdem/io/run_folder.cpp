@@ -92,6 +92,13 @@ void refuse_unsafe_outputs(const std::string& dir) {
 }
 
 void remove_earlier_run(const std::string& dir) {
+  // Only where fdem ran before: in a folder of other things (-o .), an
+  // index.html or a summary.json is not fdem's to remove.
+  std::error_code ec;
+  const auto holds = [&](const char* name) {
+    return fs::is_regular_file(fs::symlink_status(fs::path(dir) / name, ec));
+  };
+  if (!holds("case.resolved.toml") && !holds("summary.json") && !holds("checkpoint.bin")) return;
   std::vector<fs::path> files;
   for_each_output(dir, [&](const fs::path& p) {
     if (fs::is_regular_file(fs::symlink_status(p))) files.push_back(p);

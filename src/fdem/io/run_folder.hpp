@@ -27,7 +27,9 @@ void refuse_unsafe_outputs(const std::string& dir);
 /// (a crack_<name>.csv of a crack this case lacks, snapshots, an old
 /// report): the files is_run_output names, fields/fields_<step>.vtu and
 /// figures/*.png, then fields/ and figures/ when that empties them.
-/// Anything else in the folder stays. Call refuse_unsafe_outputs() first.
+/// Only a folder that holds an earlier run (its case.resolved.toml,
+/// summary.json or checkpoint.bin) loses anything; anything else in the
+/// folder stays. Call refuse_unsafe_outputs() first.
 /// Throws OutputError naming a file it cannot remove.
 void remove_earlier_run(const std::string& dir);
 
