@@ -1,5 +1,6 @@
 #include "fdem/gmsh/gmsh_session.hpp"
 
+#include <dlfcn.h>
 #include <gmsh.h>
 #include <omp.h>
 
@@ -41,14 +42,35 @@ std::string physical_name(int dim, int tag) {
   return (dim == 1 ? "curve" : "surface") + std::to_string(tag);
 }
 
+/// FLTK 1.3, which Gmsh loads, reads and then rewrites its preference files
+/// (/etc/fltk/fltk.org/fltk.prefs and $HOME/.fltk/fltk.org/fltk.prefs) the
+/// first time one of its options is set, and gmsh::initialize sets one (for
+/// General.Tooltips). No option or environment variable of Gmsh or FLTK 1.3
+/// turns that off, so this marks FLTK's options as already read
+/// (Fl::options_read_, a static member of FLTK's class Fl): FLTK then never
+/// opens those files. fdem opens no window, so FLTK's options do not matter.
+/// Nothing happens in a process without FLTK 1.3 (a Gmsh built without it).
+void keep_fltk_from_its_preference_files() {
+  void* fltk = dlopen("libfltk.so.1.3", RTLD_LAZY | RTLD_NOLOAD);  // loaded with Gmsh, if at all
+  if (!fltk) return;
+  if (auto* read = static_cast<unsigned char*>(dlsym(fltk, "_ZN2Fl13options_read_E"))) *read = 1;
+  dlclose(fltk);  // returns the reference that dlopen took
+}
+
 }  // namespace
 
 GmshSession::GmshSession() : lock_(gmsh_mutex), caller_threads_(omp_get_max_threads()) {
-  // No gmshrc: the mesh must not depend on the user's Gmsh preferences.
+  // No gmshrc: the mesh must not depend on the user's Gmsh preferences; and
+  // no FLTK preference file written outside the output folder.
+  keep_fltk_from_its_preference_files();
   gmsh::initialize(0, nullptr, false);
   try {
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.NumThreads", 1);
+    // gmsh::finalize removes $HOME/ + General.TmpFileName (".gmsh-tmp", the
+    // scratch file of Gmsh's own GUI and parser). Empty, that path is the
+    // home folder itself, which unlink never removes.
+    gmsh::option::setString("General.TmpFileName", "");
   } catch (...) {
     gmsh::finalize();
     omp_set_num_threads(caller_threads_);

@@ -10,7 +10,8 @@
 namespace fdem {
 
 /// Holds the Gmsh library for one scope: initialises it quietly (no
-/// configuration files, General.Terminal = 0, one thread) and finalises it
+/// configuration files read, no FLTK preference file written, General.Terminal
+/// = 0, one thread) and finalises it
 /// on destruction, also when an exception leaves the scope, restoring the
 /// caller's OpenMP thread count (Gmsh's one-thread option changes it). Gmsh is a
 /// process-wide singleton, so sessions are serialised by a mutex; do not
