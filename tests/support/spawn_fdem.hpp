@@ -44,6 +44,9 @@ class Spawned {
   Spawned(const Spawned&) = delete;
   Spawned& operator=(const Spawned&) = delete;
 
+  /// The process id.
+  pid_t pid() const { return pid_; }
+
   /// Sends `signal` to the process.
   void signal(int signal) const { kill(pid_, signal); }
 

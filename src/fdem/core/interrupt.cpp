@@ -1,5 +1,6 @@
 #include "fdem/core/interrupt.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -11,8 +12,19 @@ namespace fdem {
 namespace {
 
 volatile std::sig_atomic_t received = 0;
+volatile std::sig_atomic_t reader_child = 0;  ///< a process id, 0 when none
+
+/// Kills the reader child and ends fdem; async-signal-safe.
+[[noreturn]] void end_with_reader_child() {
+  ::kill(reader_child, SIGKILL);
+  static const char message[] =
+      "fdem: interrupted while reading an input file; stopped, with nothing to save\n";
+  [[maybe_unused]] const ssize_t ignored = ::write(2, message, sizeof message - 1);
+  _exit(exit_interrupted);
+}
 
 extern "C" void on_signal(int signal) {
+  if (reader_child > 0) end_with_reader_child();
   if (received != 0) _exit(exit_interrupted);  // async-signal-safe, no flushing
   received = signal;
 }
@@ -29,5 +41,10 @@ void install_interrupt_handlers() {
 }
 
 int interrupt_signal() { return received; }
+
+void set_interrupt_child(int child) {
+  reader_child = child;
+  if (child > 0 && received != 0) end_with_reader_child();
+}
 
 }  // namespace fdem

@@ -14,4 +14,13 @@ void install_interrupt_handlers();
 /// The signal that asked to stop (SIGINT or SIGTERM), 0 when none arrived.
 int interrupt_signal();
 
+/// While `child` (a process id) is > 0, fdem waits for that child, which
+/// reads an input file for it (child_process.hpp), and has nothing to save:
+/// a SIGINT or SIGTERM then kills the child (SIGKILL), says so on stderr and
+/// ends fdem at once with exit 130, as does this call when such a signal
+/// has already arrived. 0 restores the handling above. (Without the
+/// handlers, such a signal ends fdem, and the child dies with it.) `child`
+/// must not have been reaped yet, so that its id names no other process.
+void set_interrupt_child(int child);
+
 }  // namespace fdem

@@ -5,7 +5,7 @@
 namespace fdem {
 
 extern "C" __attribute__((visibility("default"))) const GmshModule* fdem_gmsh_module() {
-  static const GmshModule module{kGmshModuleAbi, &mesh_plate, &import_msh};
+  static const GmshModule module{kGmshModuleAbi, &mesh_plate, &read_msh};
   return &module;
 }
 

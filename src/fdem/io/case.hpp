@@ -158,7 +158,8 @@ struct Case {
 /// Reads a case file, applies `--set key.path=value` overrides in order, and
 /// checks every key and value. Returns the case and writes the resolved TOML
 /// (every key, defaults filled) into `resolved`. Throws InputError naming the
-/// file and the key; an unknown key names the nearest valid one.
+/// file and the key; an unknown key names the nearest valid one. The file
+/// must be a regular file of at most kMaxTomlBytes (input_file.hpp).
 Case read_case(const std::string& path, const std::vector<std::string>& overrides,
                std::string* resolved);
 

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "fdem/core/error.hpp"
 #include "fdem/io/case.hpp"
+#include "fdem/io/input_file.hpp"
 #include "fdem/io/toml_overrides.hpp"
 #include "fdem/io/toml_reader.hpp"
 #include "fdem/io/toml_writer.hpp"
@@ -399,11 +398,7 @@ Case parse_case(const std::string& text, const std::string& source,
 
 Case read_case(const std::string& path, const std::vector<std::string>& overrides,
                std::string* resolved) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_case(text.str(), path, overrides, resolved);
+  return parse_case(read_input_file(path, "case file", kMaxTomlBytes), path, overrides, resolved);
 }
 
 }  // namespace fdem

@@ -1,13 +1,12 @@
 #include "fdem/io/checkpoint.hpp"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "fdem/core/checksum.hpp"
 #include "fdem/core/error.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/binary_stream.hpp"
+#include "fdem/io/input_file.hpp"
 
 namespace fdem {
 
@@ -46,11 +45,7 @@ std::size_t write_checkpoint(const std::string& path, uint64_t fingerprint,
 }
 
 Checkpoint read_checkpoint(const std::string& path, uint64_t fingerprint) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the checkpoint");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string bytes = text.str();
+  const std::string bytes = read_input_file(path, "checkpoint", kMaxCheckpointBytes);
   const auto refuse = [&](const std::string& why) -> InputError {
     return InputError(path + ": checkpoint refused: " + why);
   };

@@ -30,7 +30,8 @@ std::size_t write_checkpoint(const std::string& path, uint64_t fingerprint,
                              const std::string& payload);
 
 /// Reads and verifies `path`. Throws InputError naming the file when it
-/// cannot be read, is not a checkpoint, is truncated or longer than its
+/// cannot be read, is no regular file of at most kMaxCheckpointBytes
+/// (input_file.hpp), is not a checkpoint, is truncated or longer than its
 /// header says, fails its checksum (a flipped bit), is of another format
 /// version, or was written for another case (its fingerprint is not
 /// `fingerprint`).

@@ -12,16 +12,23 @@
 
 namespace fdem {
 
-/// What the module offers; mesh_builder.hpp documents the two functions.
+/// What the module offers: mesh_plate (mesh_builder.hpp) and read_msh.
 struct GmshModule {
   int abi;  ///< kGmshModuleAbi of the fdem that built the module
   Mesh (*mesh_plate)(const GeometrySpec& geometry);
-  Mesh (*import_msh)(const std::string& path);
+  Mesh (*read_msh)(const std::string& file, const std::string& source);
 };
 
 /// Changes whenever GmshModule, Mesh or GeometrySpec change, so that an
 /// fdem never calls a module built from other headers.
-constexpr int kGmshModuleAbi = 1;
+constexpr int kGmshModuleAbi = 2;
+
+/// The module's .msh reader (msh_import.cpp), which import_msh
+/// (mesh_builder.hpp) calls once the file has passed its checks: Gmsh opens
+/// `file`, and messages name `source`. The result is as import_msh's.
+/// Throws InputError starting with "geometry.mesh: cannot read '<source>': "
+/// when Gmsh refuses the file.
+Mesh read_msh(const std::string& file, const std::string& source);
 
 /// The module's one exported symbol.
 extern "C" const GmshModule* fdem_gmsh_module();

@@ -20,8 +20,12 @@ Mesh mesh_plate(const GeometrySpec& geometry);
 
 /// Imports a Gmsh .msh file (any format version Gmsh 4.8 reads). Physical
 /// curves become boundaries, physical surfaces become regions; 3-node
-/// triangles are the only 2D elements accepted. Throws InputError naming
-/// the file.
+/// triangles are the only 2D elements accepted. The file must be a regular
+/// file of at most kMaxMshBytes (input_file.hpp) that begins as a mesh:
+/// Gmsh would run any other file as a script. Gmsh reads it first in a
+/// child process (crash_in_child, child_process.hpp), which takes the crash
+/// of a malformed file; and no "<path>.opt" option file is read. Throws
+/// InputError naming the file.
 Mesh import_msh(const std::string& path);
 
 /// Writes `mesh` as an ASCII Gmsh .msh 4.1 file: boundaries become named

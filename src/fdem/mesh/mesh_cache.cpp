@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "fdem/core/error.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/binary_stream.hpp"
+#include "fdem/io/input_file.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/mesh/gmsh_module.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
@@ -27,11 +27,14 @@ namespace {
 constexpr uint64_t kMagic = 0x6873656d6d656466ULL;  // "fdemmesh"
 constexpr uint32_t kFormat = 1;
 
+/// The bytes of `path`; "" when it cannot be read or breaks the input-file
+/// rule (input_file.hpp): a cache file that is no regular file is missing.
 std::string read_whole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return in ? bytes.str() : std::string();
+  try {
+    return read_input_file(path, "mesh cache file", kMeshCacheBytes);
+  } catch (const InputError&) {
+    return "";
+  }
 }
 
 /// What the mesh of a plate depends on, as text: the mesher (Gmsh's API

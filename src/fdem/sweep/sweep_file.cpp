@@ -6,10 +6,9 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/input_file.hpp"
 #include "fdem/io/key_suggestion.hpp"
 #include "fdem/io/toml_writer.hpp"
 
@@ -242,11 +241,7 @@ Sweep parse_sweep(const std::string& text, const std::string& source) {
 }
 
 Sweep read_sweep(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open the sweep file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_sweep(text.str(), path);
+  return parse_sweep(read_input_file(path, "sweep file", kMaxTomlBytes), path);
 }
 
 }  // namespace fdem

@@ -62,7 +62,7 @@ std::vector<std::string> point_overrides(const Sweep& sweep, const SweepPoint& p
 Sweep parse_sweep(const std::string& text, const std::string& source);
 
 /// As parse_sweep, from the file `path`; throws InputError when it cannot
-/// be read.
+/// be read or is no regular file of at most kMaxTomlBytes (input_file.hpp).
 Sweep read_sweep(const std::string& path);
 
 }  // namespace fdem
