@@ -55,7 +55,8 @@ target_compile_definitions(fdem_lib PUBLIC FDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
 
-add_library(fdem_gmsh MODULE ${FDEM_GMSH_SOURCES} src/fdem/mesh/crack_geometry.cpp)
+add_library(fdem_gmsh MODULE ${FDEM_GMSH_SOURCES} src/fdem/mesh/crack_geometry.cpp
+            src/fdem/mesh/plate_size.cpp)
 target_include_directories(fdem_gmsh PRIVATE src ${GMSH_INCLUDE_DIR})
 target_link_libraries(fdem_gmsh PRIVATE OpenMP::OpenMP_CXX ${GMSH_LIBRARY})
 target_compile_options(fdem_gmsh PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -19,6 +19,7 @@
 #include "fdem/io/vtu_writer.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
 #include "fdem/report/report.hpp"
+#include "fdem/solver/resource_limits.hpp"
 #include "fdem/solver/run_case.hpp"
 #include "fdem/sweep/sweep.hpp"
 
@@ -29,6 +30,7 @@ int mesh_command(const std::string& case_path, const std::vector<std::string>& o
   const fdem::Case c = fdem::read_case(case_path, overrides, nullptr);
   fdem::Mesh mesh;
   try {
+    fdem::check_planned_mesh(c);  // as fdem run does: no plate above limits.max_elements
     mesh = fdem::build_mesh(c);
   } catch (const fdem::InputError& e) {
     throw fdem::InputError(fdem::with_source(c.source, e.what()));

@@ -35,6 +35,21 @@ inline Result fdem(const std::string& args) {
   return r;
 }
 
+/// As fdem(), but held to 1 GiB of memory and killed after `timeout_s`
+/// (exit 137): for input that fdem must refuse at once, and that an older
+/// fdem read or meshed without bound.
+inline Result fdem_bounded(const std::string& args, int timeout_s = 20) {
+  const std::string cmd = "ulimit -v 1048576; exec timeout -s KILL " + std::to_string(timeout_s) +
+                          " " + std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
+  const int w = pclose(p);
+  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
+  return r;
+}
+
 /// The whole text of a file ("" if it cannot be read).
 inline std::string read(const fs::path& p) {
   std::ifstream in(p);

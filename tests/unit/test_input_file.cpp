@@ -4,12 +4,12 @@
 // checkpoint of --resume hung it, and a folder as the case file read as an
 // empty case ("missing key 'time.duration'"). A .msh is also refused unless
 // it begins as a mesh, and Gmsh reads no "<mesh>.opt" beside it: Gmsh ran
-// either as a script, which may run any command.
+// either as a script, which may run any command. The commands run bounded
+// (fdem_bounded), since the old fdem read /dev/zero until the memory ran
+// out and waited on a FIFO for ever.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -24,24 +24,10 @@ namespace fs = std::filesystem;
 using fdem::InputFile;
 using fdem::read_input_file;
 using fdem::test::expect_input_error;
+using fdem::test::fdem_bounded;
 using fdem::test::Result;
 
 const std::string kPlate = std::string(FDEM_TEST_DATA) + "/small_plate.toml";
-
-/// `fdem <args>` as fdem::test::fdem does it, but held to 1 GiB of memory
-/// and killed after 20 s (exit 137): the old fdem read /dev/zero until the
-/// memory ran out, and waited on a FIFO for ever.
-Result bounded_fdem(const std::string& args) {
-  const std::string cmd = "ulimit -v 1048576; exec timeout -s KILL 20 " + std::string(FDEM_EXE) +
-                          " " + args + " 2>&1 >/dev/null";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
 
 /// A case on the imported mesh `mesh` (relative to the case's folder).
 std::string case_on_mesh(const std::string& mesh) {
@@ -87,7 +73,7 @@ TEST(InputFile, RefusesAFileAboveItsBound) {
 
 TEST(InputFileCli, DevZeroIsRefusedAtOnceAsCaseOrSweepFile) {
   for (const char* command : {"run", "mesh", "sweep"}) {
-    const Result r = bounded_fdem(std::string(command) + " /dev/zero");
+    const Result r = fdem_bounded(std::string(command) + " /dev/zero");
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find("/dev/zero"), std::string::npos) << command << ": " << r.err;
     EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << command << ": " << r.err;
@@ -98,7 +84,7 @@ TEST(InputFileCli, AFolderAsCaseFileSaysItIsAFolder) {
   const fs::path dir = fdem::test::scratch_dir("fdem_input_folder");
   fs::create_directories(dir);
   for (const char* command : {"run", "mesh"}) {
-    const Result r = bounded_fdem(std::string(command) + " " + dir.string());
+    const Result r = fdem_bounded(std::string(command) + " " + dir.string());
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find(dir.string() + ": cannot read the case file: it is a directory"),
               std::string::npos)
@@ -117,7 +103,7 @@ TEST(InputFileCli, AFifoOrDeviceAsMeshIsRefusedNamingIt) {
       const std::string args =
           std::string(command) + " " + (dir / file).string() +
           (command == std::string("run") ? " --quiet -o " + (dir / "out").string() : "");
-      const Result r = bounded_fdem(args);
+      const Result r = fdem_bounded(args);
       EXPECT_EQ(r.status, 2) << args << ": " << r.err;
       EXPECT_NE(r.err.find("geometry.mesh: cannot read '"), std::string::npos) << r.err;
       EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
@@ -129,7 +115,7 @@ TEST(InputFileCli, AFifoAsCheckpointIsRefusedOnResume) {
   ASSERT_EQ(fdem::test::fdem("run " + kPlate + " --quiet -o " + dir.string()).status, 0);
   fs::remove(dir / "checkpoint.bin");
   ASSERT_EQ(::mkfifo((dir / "checkpoint.bin").c_str(), 0600), 0);
-  const Result r = bounded_fdem("run --resume " + dir.string() + " --quiet");
+  const Result r = fdem_bounded("run --resume " + dir.string() + " --quiet");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("checkpoint.bin: cannot read the checkpoint: it is a FIFO"),
             std::string::npos)
@@ -147,7 +133,7 @@ TEST(InputFileCli, GmshRunsNoScriptOfTheMeshOrBesideIt) {
   };
   std::ofstream(dir / "script.msh") << script("script.msh.ran") << "Point(1) = {0, 0, 0};\n";
   std::ofstream(dir / "script.toml") << case_on_mesh("script.msh");
-  const Result r = bounded_fdem("mesh " + (dir / "script.toml").string());
+  const Result r = fdem_bounded("mesh " + (dir / "script.toml").string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("geometry.mesh: cannot read '"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("it is not a Gmsh mesh"), std::string::npos) << r.err;
@@ -157,7 +143,7 @@ TEST(InputFileCli, GmshRunsNoScriptOfTheMeshOrBesideIt) {
   ASSERT_EQ(fdem::test::fdem("mesh " + cracked + " -o " + (dir / "part.msh").string()).status, 0);
   std::ofstream(dir / "part.msh.opt") << script("part.msh.opt.ran");
   std::ofstream(dir / "part.toml") << case_on_mesh("part.msh");
-  const Result ok = bounded_fdem("mesh " + (dir / "part.toml").string());
+  const Result ok = fdem_bounded("mesh " + (dir / "part.toml").string());
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_FALSE(fs::exists(dir / "part.msh.opt.ran")) << "Gmsh ran part.msh.opt";
 }

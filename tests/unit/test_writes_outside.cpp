@@ -37,11 +37,10 @@ std::vector<std::string> paths_written(const std::string& args, const fs::path& 
   fs::create_directories(dir / "trace");
   // The scratch file of the user's own Gmsh, which Gmsh's finalize removed.
   std::ofstream(dir / "home" / ".gmsh-tmp") << "the user's\n";
-  const std::string cmd = "HOME=" + (dir / "home").string() +
-                          " FDEM_MESH_CACHE=off strace -ff -qq -o " +
-                          (dir / "trace" / "fdem").string() +
-                          " -e trace=open,openat,creat,rename,unlink,mkdir " + FDEM_EXE + " " +
-                          args + " >/dev/null 2>&1";
+  const std::string cmd =
+      "HOME=" + (dir / "home").string() + " FDEM_MESH_CACHE=off strace -ff -qq -o " +
+      (dir / "trace" / "fdem").string() + " -e trace=open,openat,creat,rename,unlink,mkdir " +
+      FDEM_EXE + " " + args + " >/dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 
   const std::regex call(R"re(^(open|openat|creat|rename|unlink|mkdir)\((.*)\)\s+= (.*)$)re");
@@ -100,8 +99,7 @@ TEST(WritesOutside, RunningAnImportedMeshWritesOnlyTheOutputFolder) {
                                           "[analysis]\nharmonics = 1\n";
   const fs::path out = dir / "out";
   expect_inside(
-      paths_written("run " + (dir / "imported.toml").string() + " --quiet -o " + out.string(),
-                    dir),
+      paths_written("run " + (dir / "imported.toml").string() + " --quiet -o " + out.string(), dir),
       out);
 }
 

@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <sstream>
 #include <vector>
 
-#include "fdem/core/error.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/gmsh/gmsh_session.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/mesh/plate_size.hpp"
 
 namespace fdem {
 
@@ -21,29 +19,6 @@ namespace {
 struct PlateEntities {
   int surface = 0;  ///< the plane surface tag
 };
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-void check_positive(double value, const std::string& key) {
-  if (!(value > 0) || !std::isfinite(value))
-    throw InputError(key + ": must be > 0 and finite (got " + number(value) + ")");
-}
-
-void check_plate(const GeometrySpec& g) {
-  check_positive(g.width, "geometry.width");
-  check_positive(g.height, "geometry.height");
-  check_positive(g.mesh_size, "geometry.mesh_size");
-  const double smallest = 1e-6 * std::min(g.width, g.height);
-  if (g.mesh_size < smallest)
-    throw InputError("geometry.mesh_size: " + number(g.mesh_size) + " is absurdly small for a " +
-                     number(g.width) + " x " + number(g.height) +
-                     " plate; it must be at least 1e-6 of the shorter side (" + number(smallest) +
-                     ")");
-}
 
 /// Builds the rectangle [0, width] x [0, height] in the geo kernel, with
 /// element size `mesh_size` at its points, names its sides (physical curves
@@ -115,7 +90,7 @@ PlateEntities add_plate_geometry(const GeometrySpec& g, const std::vector<CrackS
 }  // namespace
 
 Mesh mesh_plate(const GeometrySpec& geometry) {
-  check_plate(geometry);
+  check_plate_size(geometry);
   const std::vector<CrackSegment> cracks = clip_cracks(geometry);
   try {
     GmshSession session;

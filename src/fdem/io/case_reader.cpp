@@ -11,6 +11,7 @@
 #include "fdem/io/toml_overrides.hpp"
 #include "fdem/io/toml_reader.hpp"
 #include "fdem/io/toml_writer.hpp"
+#include "fdem/mesh/plate_size.hpp"
 
 namespace fdem {
 namespace {
@@ -388,6 +389,13 @@ Case parse_case(const std::string& text, const std::string& source,
   Case c = read_tables(reader, stem.empty() ? Case{}.name : stem);
   reader.finish();
   check(c, Checker(source));
+  if (c.geometry.mesh.empty()) {
+    try {
+      check_plate_size(c.geometry);  // what Gmsh cannot mesh, refused before a run starts
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+  }
 
   c.source = source;
   c.base_dir = file.has_parent_path() ? file.parent_path().string() : ".";

@@ -28,8 +28,7 @@ std::string refusal(const struct stat& s, std::uintmax_t max_bytes) {
 
 }  // namespace
 
-InputFile::InputFile(const std::string& path, const std::string& context,
-                     std::uintmax_t max_bytes)
+InputFile::InputFile(const std::string& path, const std::string& context, std::uintmax_t max_bytes)
     : context_(context), max_bytes_(max_bytes) {
   struct stat s = {};
   if (::stat(path.c_str(), &s) != 0) throw InputError(context + std::strerror(errno));

@@ -1,8 +1,9 @@
 #pragma once
 /// \file The rule for the files fdem reads (case, sweep, .msh, the
-/// checkpoint of --resume, mesh cache): a regular file of bounded size. A device (/dev/zero), a FIFO or a folder is refused at once, before
-/// a byte is read, instead of being read for ever, waited on, or read as an
-/// empty file.
+/// checkpoint of --resume, mesh cache): a regular file of bounded size. A
+/// device (/dev/zero), a FIFO or a folder is refused at once, before a byte
+/// is read, instead of being read for ever, waited on, or read as an empty
+/// file.
 #include <cstdint>
 #include <string>
 

@@ -82,7 +82,8 @@ Mesh import_msh(const std::string& path) {
   const GmshModule& gmsh = gmsh_module();
   const std::string crash = crash_in_child([&] { gmsh.read_msh(opened, path); });
   if (!crash.empty())
-    throw InputError(context + "Gmsh's reader crashed on it (" + crash + "): the file is malformed");
+    throw InputError(context + "Gmsh's reader crashed on it (" + crash +
+                     "): the file is malformed");
   return gmsh.read_msh(opened, path);
 }
 
