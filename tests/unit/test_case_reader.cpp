@@ -421,9 +421,32 @@ INSTANTIATE_TEST_SUITE_P(
                    "analysis.harmonics: must be >= 1, got 0"},
         BadSnippet{"taper", "[analysis]\ntaper = \"hamming\"\n",
                    "analysis.taper: unknown value \"hamming\" (valid: \"rectangular\", \"hann\")"},
-        BadSnippet{"name_path", "name = \"../up\"\n", "name"},
-        BadSnippet{"name_space", "name = \"my case\"\n", "name"}),
+        // A top-level key comes before [time]: the snippet gives its own.
+        BadSnippet{"name_path", "name = \"../up\"\n" + minimal,
+                   "case.toml: name: \"../up\" must be letters, digits"},
+        BadSnippet{"name_space", "name = \"my case\"\n" + minimal, "case.toml: name: \"my case\""},
+        BadSnippet{"name_dots", "name = \"..\"\n" + minimal, "case.toml: name: \"..\" must be"},
+        BadSnippet{"name_long", "name = \"" + std::string(256, 'c') + "\"\n" + minimal,
+                   "case.toml: name: is 256 bytes long, more than 255 (it names the output "
+                   "folder"},
+        BadSnippet{"crack_name_long",
+                   "[[geometry.cracks]]\nname = \"" + std::string(236, 'k') + "\"\n",
+                   "geometry.cracks.0.name: is 236 bytes long, more than 235 (it names "
+                   "crack_<name>.csv, the report's crack_<name>_harmonics.png"},
+        BadSnippet{"sensor_name_long", "[[sensors]]\nname = \"" + std::string(256, 's') + "\"\n",
+                   "sensors.0.name: is 256 bytes long, more than 255"}),
     [](const ::testing::TestParamInfo<BadSnippet>& info) { return info.param.label; });
+
+// The longest names whose files can be made: out/<name>, and crack_<name>.csv
+// up to the report's crack_<name>_harmonics.png, 255 bytes.
+TEST(CaseReader, NamesAsLongAsAFileNameHolds) {
+  const Case c = parse("name = \"" + std::string(255, 'c') + "\"\n" + minimal +
+                       "[[geometry.cracks]]\nname = \"" + std::string(235, 'k') +
+                       "\"\n[[sensors]]\nname = \"" + std::string(255, 's') + "\"\n");
+  EXPECT_EQ(c.name.size(), 255u);
+  EXPECT_EQ(("crack_" + c.geometry.cracks[0].name + "_harmonics.png").size(), 255u);
+  EXPECT_EQ(c.sensors[0].name.size(), 255u);
+}
 
 // ---- unknown keys ------------------------------------------------------------
 

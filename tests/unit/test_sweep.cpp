@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <csignal>
@@ -16,6 +17,7 @@
 #include "fdem/sweep/sweep_file.hpp"
 #include "fdem/sweep/sweep_table.hpp"
 
+#include "support/expect_input_error.hpp"
 #include "support/run_fdem.hpp"
 #include "support/spawn_fdem.hpp"
 
@@ -140,6 +142,61 @@ TEST(SweepFile, BadFilesNameTheKey) {
             std::string::npos);
   EXPECT_NE(message("base = \"c.toml\"\n[grid]\n\"a.b\" = [1]\n[grid.a]\nb = [2]\n").find("twice"),
             std::string::npos);
+}
+
+// The sweep's name is a folder name (out/<name>) by the rule of a case's
+// name: nothing that leaves out/, no "." or "..", nothing empty, and no more
+// than a file name holds; the file's stem, its default, too.
+TEST(SweepFile, NameIsASafeFolderName) {
+  for (const std::string& name : std::vector<std::string>{
+           "../../escape", "..", ".", "", "/tmp/abs", "x/y", ".hidden", std::string(256, 'a')}) {
+    fdem::test::expect_input_error(
+        [&] {
+          fdem::parse_sweep("base = \"c.toml\"\nname = \"" + name + "\"\n[grid]\na = [1]\n",
+                            "s.toml");
+        },
+        "s.toml:2:8: name: ");
+  }
+  fdem::test::expect_input_error(
+      [] { fdem::parse_sweep("base = \"c.toml\"\n[grid]\na = [1]\n", "dir/my sweep.toml"); },
+      "dir/my sweep.toml: name: \"my sweep\" must be letters");
+  EXPECT_EQ(fdem::parse_sweep(
+                "base = \"c.toml\"\nname = \"" + std::string(255, 'a') + "\"\n[grid]\na = [1]\n",
+                "s.toml")
+                .name.size(),
+            255u);
+}
+
+// A point's folder is its id: one longer than a file name is refused when
+// the sweep file is read, naming the longest value, and so is a grid whose
+// product has more points than any sweep runs (before it is made).
+TEST(SweepFile, PointFoldersFitAFileNameAndGridsStaySmall) {
+  const std::string base = "base = \"c.toml\"\n";
+  const std::string long_name = "\"" + std::string(246, 'n') + "\"";
+  fdem::test::expect_input_error(
+      [&] {
+        fdem::parse_sweep(base + "[grid]\n\"sensors.0.name\" = [" + long_name + "]\n", "s.toml");
+      },
+      "grid.sensors.0.name: makes point p000's folder name 256 bytes long, more than 255");
+  fdem::test::expect_input_error(
+      [&] {
+        fdem::parse_sweep(
+            base + "[[points]]\n[[points]]\n\"time.dt\" = 1e-9\n\"sensors.0.name\" = " + long_name +
+                "\n",
+            "s.toml");
+      },
+      "points.1.sensors.0.name: makes point p001's folder name");
+  EXPECT_EQ(
+      fdem::parse_sweep(base + "[grid]\n\"sensors.0.name\" = [\"" + std::string(245, 'n') + "\"]\n",
+                        "s.toml")
+          .points[0]
+          .id.size(),
+      255u);
+  std::string axes;
+  for (const char* key : {"a", "b", "c", "d", "e", "f"})
+    axes += std::string(key) + " = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+  fdem::test::expect_input_error([&] { fdem::parse_sweep(base + "[grid]\n" + axes, "s.toml"); },
+                                 "grid: more than 100000 points");
 }
 
 // ---- the table --------------------------------------------------------------
@@ -274,6 +331,24 @@ TEST(Sweep, BadKeysExitTwoNamingThem) {
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));
 
   EXPECT_EQ(fdem("sweep /nonexistent/sweep.toml").status, 2);
+}
+
+// A sweep named to escape its output folder exits 2 and writes nothing
+// (before, "../escape" made the folder escape/ beside out/ and ran the
+// points in it).
+TEST(Sweep, AnEscapingNameExitsTwoAndWritesNothing) {
+  const fs::path dir = scratch("escape");
+  sweep_file(dir, "name = \"../escape\"\n[grid]\n\"time.duration\" = [1e-6]\n");
+  const std::string cmd =
+      "cd " + (dir / "run").string() + " && " + FDEM_EXE + " sweep ../sweep.toml";
+  fs::create_directories(dir / "run");
+  const int w = std::system((cmd + " 2>" + (dir / "err.txt").string()).c_str());
+  ASSERT_TRUE(WIFEXITED(w));
+  EXPECT_EQ(WEXITSTATUS(w), 2) << read(dir / "err.txt");
+  EXPECT_NE(read(dir / "err.txt").find("../sweep.toml:2:8: name: \"../escape\" must be"),
+            std::string::npos)
+      << read(dir / "err.txt");
+  EXPECT_TRUE(fs::is_empty(dir / "run"));  // no out/, no escape/
 }
 
 // A sweep stopped by SIGTERM exits 130 with its point pending; run again it

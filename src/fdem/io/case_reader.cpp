@@ -1,7 +1,6 @@
 /// \file read_case and parse_case (case.hpp): the case-file schema, as the
 /// sequence of TomlReader reads, and the checks of its values.
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -9,6 +8,7 @@
 
 #include "fdem/core/error.hpp"
 #include "fdem/io/case.hpp"
+#include "fdem/io/file_name.hpp"
 #include "fdem/io/toml_overrides.hpp"
 #include "fdem/io/toml_reader.hpp"
 #include "fdem/io/toml_writer.hpp"
@@ -210,6 +210,13 @@ class Checker {
                 format_toml_number(duration) + ", got [" + format_toml_number(w[0]) + ", " +
                 format_toml_number(w[1]) + "]");
   }
+  /// A name that becomes part of a file name `affix` bytes longer
+  /// (name_problem); `use` says what it names.
+  void name(const std::string& key, const std::string& value, NameChars chars, std::size_t affix,
+            const std::string& use) const {
+    const std::string problem = name_problem(value, chars, affix);
+    require(problem.empty(), key, problem + " (" + use + ")");
+  }
   void one_of(const std::string& key, const std::string& value,
               std::initializer_list<const char*> choices) const {
     if (std::find(choices.begin(), choices.end(), value) != choices.end()) return;
@@ -222,12 +229,6 @@ class Checker {
  private:
   const std::string& source_;
 };
-
-bool is_name(const std::string& name, std::string_view extra) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [&](unsigned char ch) {
-    return std::isalnum(ch) || extra.find(static_cast<char>(ch)) != std::string_view::npos;
-  });
-}
 
 /// "array.i.", the prefix of the keys of element i of an array of tables.
 std::string index_path(const char* array, std::size_t i) {
@@ -261,20 +262,20 @@ void check_excitation(const ExcitationSpec& e, const std::string& p, const Check
 }
 
 void check_crack(const CrackSpec& crack, const std::string& p, const Checker& k) {
-  k.require(is_name(crack.name, "_-"), p + "name",
-            "\"" + crack.name +
-                "\" must be letters, digits, '_' and '-' (it names crack_<name>.csv and the "
-                "boundaries crack:<name>:lower and crack:<name>:upper)");
+  // The longest file it names, the report's crack_<name>_harmonics.png,
+  // has 20 bytes more than the name.
+  k.name(p + "name", crack.name, NameChars::word, 20,
+         "it names crack_<name>.csv, the report's crack_<name>_harmonics.png and the "
+         "boundaries crack:<name>:lower and crack:<name>:upper");
   k.positive(p + "length", crack.length);
   k.non_negative(p + "aperture", crack.aperture);
   k.non_negative(p + "tip_taper", crack.tip_taper);
 }
 
 void check(const Case& c, const Checker& k) {
-  k.require(is_name(c.name, "_-.") && c.name[0] != '.', "name",
-            "\"" + c.name +
-                "\" is not a safe folder name (letters, digits, '_', '-' and '.', not first; "
-                "the default name is the case file's name without .toml)");
+  k.name("name", c.name, NameChars::folder, 0,
+         "it names the output folder out/<name>; the default name is the case file's name "
+         "without .toml");
 
   k.positive("geometry.width", c.geometry.width);
   k.positive("geometry.height", c.geometry.height);
@@ -339,8 +340,7 @@ void check(const Case& c, const Checker& k) {
   for (std::size_t i = 0; i < c.sensors.size(); ++i) {
     const SensorSpec& s = c.sensors[i];
     const std::string p = index_path("sensors", i);
-    k.require(is_name(s.name, "_-"), p + "name",
-              "\"" + s.name + "\" must be letters, digits, '_' and '-' (it prefixes CSV columns)");
+    k.name(p + "name", s.name, NameChars::word, 0, "it prefixes CSV columns");
     k.require(sensor_names.insert(s.name).second, p + "name",
               "\"" + s.name + "\" is the name of an earlier sensor");
     k.at_least(p + "every", s.every, 1);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/file_name.hpp"
 #include "fdem/io/key_suggestion.hpp"
 #include "fdem/io/toml_writer.hpp"
 
@@ -17,6 +18,14 @@ namespace fdem {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"base", "name", "set", "grid", "points"};
+
+/// The most points of a sweep: each is a run, so more are a mistyped axis.
+constexpr std::size_t kMaxPoints = 100'000;
+
+std::string too_many_points() {
+  return "more than " + std::to_string(kMaxPoints) +
+         " points (each one a run); split the sweep or sweep fewer values";
+}
 
 /// Reads one sweep file, naming it and the key in every error.
 class SweepParser {
@@ -57,6 +66,11 @@ class SweepParser {
     s.source = source_;
     const std::filesystem::path file(source_);
     s.name = string(doc, "name").value_or(file.stem().string());
+    if (const std::string problem = name_problem(s.name, NameChars::folder); !problem.empty())
+      fail(doc.contains("name") ? doc.get("name")->source() : toml::source_region{}, "name",
+           problem +
+               " (it names the output folder out/<name>; the default name is the sweep file's "
+               "name without .toml)");
     const std::optional<std::string> base = string(doc, "base");
     if (!base) fail({}, "base", "missing: the path of the base case file");
     s.base =
@@ -149,7 +163,10 @@ class SweepParser {
     if (axes.empty()) fail(node.source(), "grid", "expected at least one key path");
     // Nested-loop order: the last axis varies fastest.
     std::size_t count = 1;
-    for (const auto& axis : axes) count *= axis.size();
+    for (const auto& axis : axes) {
+      if (axis.size() > kMaxPoints / count) fail(node.source(), "grid", too_many_points());
+      count *= axis.size();
+    }
     for (std::size_t p = 0; p < count; ++p) {
       std::vector<std::string> values(axes.size());
       std::size_t rest = p;
@@ -159,13 +176,14 @@ class SweepParser {
       }
       s.points.push_back({"", values});
     }
-    name_points(s);
+    name_points(s, "grid");
   }
 
   void read_points(const toml::node& node, Sweep& s) const {
     const toml::array* array = node.as_array();
     if (!array || !array->is_array_of_tables() || array->empty())
       fail(node.source(), "points", "expected a non-empty array of tables ([[points]])");
+    if (array->size() > kMaxPoints) fail(node.source(), "points", too_many_points());
     std::vector<std::vector<Entry>> points;
     for (std::size_t i = 0; i < array->size(); ++i) {
       points.push_back(leaves(*(*array)[i].as_table(), "points." + std::to_string(i)));
@@ -180,10 +198,15 @@ class SweepParser {
       }
       s.points.push_back({"", values});
     }
-    name_points(s);
+    name_points(s, "points");
   }
 
-  static void name_points(Sweep& s) {
+  /// Sets each point's id, a folder name: "p" first, so never "." or "..",
+  /// then characters of [A-Za-z0-9_.+=-] (the keys are those of the case
+  /// file, which run_sweep reads before it makes a folder). Throws naming
+  /// the point's longest value (`table` "grid" or "points") when the id
+  /// is longer than a file name.
+  void name_points(Sweep& s, const std::string& table) const {
     const std::size_t digits = std::max<std::size_t>(3, std::to_string(s.points.size() - 1).size());
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       char index[32];
@@ -196,7 +219,23 @@ class SweepParser {
               .append("=")
               .append(folder_word(s.points[i].values[k]));
       s.points[i].id = id;
+      if (id.size() > kMaxFileName)
+        fail({}, longest_value(s, i, table),
+             "makes point " + std::string(index) + "'s folder name " + std::to_string(id.size()) +
+                 " bytes long, more than " + std::to_string(kMaxFileName) +
+                 "; sweep shorter values or fewer keys");
     }
+  }
+
+  /// The key path in the sweep file of point i's longest value.
+  static std::string longest_value(const Sweep& s, std::size_t i, const std::string& table) {
+    const std::vector<std::string>& values = s.points[i].values;
+    const std::size_t k = std::max_element(values.begin(), values.end(),
+                                           [](const std::string& a, const std::string& b) {
+                                             return a.size() < b.size();
+                                           }) -
+                          values.begin();
+    return (table == "grid" ? table : table + "." + std::to_string(i)) + "." + s.keys[k];
   }
 
   /// The last word of a key path: geometry.cracks.0.aperture -> aperture,

@@ -41,7 +41,7 @@ struct SweepPoint {
 /// A parsed sweep file.
 struct Sweep {
   std::string source;             ///< path of the sweep file (for messages)
-  std::string name;               ///< `name`; default: the sweep file's stem
+  std::string name;               ///< `name`; default: the sweep file's stem; a folder name
   std::string base;               ///< absolute, normalised path of the base case
   std::vector<std::string> set;   ///< `set`: "key.path=value" applied to every point
   std::vector<std::string> keys;  ///< swept key paths, in the order of the file
@@ -56,9 +56,12 @@ std::vector<std::string> point_overrides(const Sweep& sweep, const SweepPoint& p
 
 /// Parses sweep file `text`; `source` names it in messages and locates
 /// `base`. Throws InputError "SOURCE[:LINE:COL]: KEY: what" for an unknown
-/// key (naming the nearest valid one), a wrong type, an empty axis, or
-/// neither or both of `grid` and `points`. The swept keys themselves are
-/// checked when the points' cases are read.
+/// key (naming the nearest valid one), a wrong type, an empty axis,
+/// neither or both of `grid` and `points`, a `name` that is not a safe
+/// folder name (name_problem, the rule of a case's name), more than
+/// 100,000 points, or a point whose id is longer than a file name
+/// (kMaxFileName). The swept keys themselves are checked when the points'
+/// cases are read.
 Sweep parse_sweep(const std::string& text, const std::string& source);
 
 /// As parse_sweep, from the file `path`; throws InputError when it cannot
