@@ -2,6 +2,7 @@
 // folder, drawn by Debian's /usr/bin/python3 with matplotlib.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -97,6 +98,143 @@ TEST(Report, SweepFolderGetsAllSpectraAndTheTable) {
   const std::string top = read(dir / "all" / "index.html");
   EXPECT_NE(top.find("out/index.html"), std::string::npos);
   EXPECT_NE(top.find("out/figures/fields.png"), std::string::npos);
+}
+
+/// A run of the cracked plate in a scratch folder: every file a report reads.
+fs::path cracked_run(const std::string& name) {
+  const fs::path out = scratch(name);
+  const Result r = fdem("run " + kSmall + " --quiet -o " + out.string() + kCracked);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return out;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+/// `text` in place of field `column` (from 1) of line `line` (from 1) of a CSV file.
+void replace_cell(const fs::path& p, int line, int column, const std::string& text) {
+  std::istringstream in(read(p));
+  std::string out, row;
+  for (int n = 1; std::getline(in, row); ++n) {
+    if (n == line) {
+      std::size_t begin = 0;
+      for (int c = 1; c < column; ++c) begin = row.find(',', begin) + 1;
+      row.replace(begin, row.find(',', begin) - begin, text);
+    }
+    out += row + "\n";
+  }
+  write(p, out);
+}
+
+/// fdem report on `out` exits 2 with one line that names `where` (a file
+/// of out, then :LINE: where the file has lines), not a Python traceback.
+void expect_bad_file(const fs::path& out, const std::string& where) {
+  const Result r = fdem("report " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find((out / where).string()), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(Report, RandomBytesInSensorsCsvExitTwo) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("random_bytes");
+  std::string bytes;
+  for (int i = 0; i < 3000; ++i) bytes += char(0x80 + (i * 37) % 128);  // never UTF-8
+  write(out / "sensors.csv", bytes);
+  expect_bad_file(out, "sensors.csv:1:1:");
+}
+
+// fdem writes whole rows only: a last row without its newline was cut short,
+// even when what is left of it still parses.
+TEST(Report, RowCutShortExitsTwoNamingTheLine) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("cut_row");
+  const std::string text = read(out / "sensors.csv");
+  write(out / "sensors.csv", text.substr(0, text.size() - 3));
+  const auto lines = std::count(text.begin(), text.end(), '\n');
+  expect_bad_file(out, "sensors.csv:" + std::to_string(lines) + ":");
+}
+
+TEST(Report, TextInACellExitsTwoNamingTheLine) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("abc_cell");
+  replace_cell(out / "crack_crack.csv", 5, 3, "abc");
+  expect_bad_file(out, "crack_crack.csv:5: column 3 (a02): 'abc' is not a number");
+}
+
+// nan is what a diverging quantity reads as and is drawn; inf is refused.
+TEST(Report, InfiniteCellExitsTwoNanIsDrawn) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("inf_cell");
+  replace_cell(out / "sensors.csv", 7, 5, "nan");
+  const Result r = fdem("report " + out.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  replace_cell(out / "sensors.csv", 8, 5, "inf");
+  expect_bad_file(out, "sensors.csv:8: column 5 (s.vy): inf is not finite");
+}
+
+TEST(Report, MissingColumnExitsTwo) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("missing_column");
+  replace_cell(out / "crack_crack.csv", 1, 32, "FX");
+  expect_bad_file(out, "crack_crack.csv:1: column 32 is 'FX', expected 'FN'");
+}
+
+TEST(Report, EmptyCrackCsvExitsTwo) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("empty_crack");
+  write(out / "crack_crack.csv", "");
+  expect_bad_file(out, "crack_crack.csv: the file is empty");
+}
+
+TEST(Report, CsvThatIsAFolderExitsTwo) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("csv_folder");
+  fs::remove(out / "sensors.csv");
+  fs::create_directory(out / "sensors.csv");
+  expect_bad_file(out, "sensors.csv: ");
+}
+
+TEST(Report, TruncatedSummaryJsonExitsTwoNamingTheLine) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("cut_summary");
+  const std::string text = read(out / "summary.json");
+  const std::string half = text.substr(0, text.size() / 2);
+  write(out / "summary.json", half);
+  const auto lines = std::count(half.begin(), half.end(), '\n');
+  expect_bad_file(out, "summary.json:" + std::to_string(lines + 1) + ":");
+}
+
+// A row short of a field, and a point that would lead the report out of
+// the sweep's folder.
+TEST(Report, MalformedSweepCsvExitsTwoNamingTheLine) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = scratch("bad_sweep");
+  fs::create_directories(out);
+  const std::string header = "point,excitation.0.strain,status,exit\n";
+  write(out / "sweep.csv", header + "p000,1e-06,complete,0\np001,1e-05,complete\n");
+  expect_bad_file(out, "sweep.csv:3: 3 fields, the header has 4");
+  write(out / "sweep.csv", header + "../..,1e-06,complete,0\n");
+  expect_bad_file(out, "sweep.csv:2: point '../..' is not a folder name");
+}
+
+// Without an optional file the report draws the rest and says, on stderr
+// and in index.html, what it left out.
+TEST(Report, MissingOptionalFilesAreSkippedAndSaid) {
+  if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy or matplotlib";
+  const fs::path out = cracked_run("missing_crack");
+  fs::remove(out / "crack_crack.csv");
+  fs::remove(out / "energy.csv");  // not read
+  const Result r = fdem("report " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string said = "crack_crack.csv is missing: no crack_crack*.png";
+  EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("energy.csv"), std::string::npos) << r.err;
+  const std::string index = read(out / "index.html");
+  EXPECT_NE(index.find(said), std::string::npos);
+  EXPECT_NE(index.find("figures/traces.png"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "figures" / "crack_crack.png"));
 }
 
 TEST(Report, NotAnOutputFolderExitsTwo) {

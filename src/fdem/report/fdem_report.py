@@ -23,17 +23,29 @@ colour scale: the paper's Fig. 5).
 A folder of such folders (what `make run` writes: one sweep per figure) gets a
 report in each and an index.html linking them with their spectra.
 
-Exit status: 0; 2 when OUTDIR is neither kind of folder, or numpy or matplotlib
-is missing.
+summary.json makes a folder a run folder, sweep.csv a sweep folder; every other
+file is optional. A missing one, or a CSV file with a header and no rows, leaves
+out what is drawn from it, and stderr and the top of index.html say what. A file
+that is there must be as fdem writes it: CSV files have the header SPEC 3.3 gives
+(for the sensors and monitors.crack_pairs of case.resolved.toml), every row that
+header's number of fields, each a number (nan allowed, not inf), t or f
+increasing; JSON, TOML and XML files parse and hold the types the report reads.
+
+Exit status: 0, also when something was left out; 2 when OUTDIR is neither kind
+of folder, when one of its files is not as fdem writes it (the message names the
+file, and the line where there is one), or when numpy or matplotlib is missing;
+4 when a figure or index.html cannot be written; 1 for an error in this script.
 """
+import array
 import csv
 import html
+import io
 import json
 import math
 import os
+import stat
 import sys
 import tomllib
-import warnings
 import xml.etree.ElementTree as ElementTree
 
 try:
@@ -57,16 +69,209 @@ def fail(message):
     sys.exit(2)
 
 
-def read_csv(path):
-    """The columns of a numeric CSV file by header name (empty when it has no rows)."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # loadtxt warns on a file with no rows
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if data.size == 0:
-        data = np.zeros((0, len(header)))
+class BadFile(Exception):
+    """A file of the folder that is not what fdem writes: its message is
+    "PATH[:LINE[:COLUMN]]: what is wrong" (exit status 2)."""
+
+    def __init__(self, path, message, line=None, column=None):
+        where = "".join(f":{n}" for n in (line, column) if n)
+        super().__init__(f"{path}{where}: {message}")
+
+
+def clip(value):
+    """repr(value) for a message, cut to 40 characters."""
+    text = repr(value)
+    return text if len(text) <= 40 else text[:40] + "..."
+
+
+def open_file(path):
+    """path opened to read bytes; BadFile unless it is a regular file (a FIFO
+    or a device is refused, not waited on or read without end)."""
+    try:
+        f = open(path, "rb", opener=lambda name, flags: os.open(name, flags | os.O_NONBLOCK))
+    except OSError as e:
+        raise BadFile(path, e.strerror)
+    if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+        f.close()
+        raise BadFile(path, "not a regular file")
+    return f
+
+
+MAX_LINE = 1 << 24  # bytes; fdem's longest lines (CSV headers) are far shorter
+
+
+def lines(path):
+    """(line number, text with its newline) of each line of a UTF-8 text file."""
+    with open_file(path) as f:
+        for number, raw in enumerate(iter(lambda: f.readline(MAX_LINE), b""), start=1):
+            if len(raw) == MAX_LINE and not raw.endswith(b"\n"):
+                raise BadFile(path, f"a line longer than {MAX_LINE} bytes", number)
+            try:
+                yield number, raw.decode()
+            except UnicodeDecodeError as e:
+                raise BadFile(path, f"byte 0x{raw[e.start]:02x} is not UTF-8 text", number,
+                              e.start + 1)
+
+
+def read_text(path):
+    return "".join(text for _, text in lines(path))
+
+
+def list_folder(path):
+    try:
+        return os.listdir(path)
+    except OSError as e:
+        raise BadFile(path, e.strerror)
+
+
+def read_json(path):
+    """A JSON file that holds an object."""
+    try:
+        value = json.loads(read_text(path))
+    except json.JSONDecodeError as e:
+        raise BadFile(path, e.msg, e.lineno, e.colno)
+    except RecursionError:
+        raise BadFile(path, "nested too deeply")
+    if not isinstance(value, dict):
+        raise BadFile(path, "not a JSON object {...}")
+    return value
+
+
+def read_toml(path):
+    try:
+        return tomllib.loads(read_text(path))
+    except tomllib.TOMLDecodeError as e:  # its message ends "(at line L, column C)"
+        raise BadFile(path, str(e))
+
+
+def read_xml(path):
+    with open_file(path) as f:
+        data = f.read()
+    try:
+        return ElementTree.fromstring(data)
+    except ElementTree.ParseError as e:
+        line, column = e.position
+        raise BadFile(path, str(e).split(":")[0], line, column + 1)
+
+
+def not_a_number(text):
+    try:
+        float(text)
+        return False
+    except ValueError:
+        return True
+
+
+def read_csv(path, columns):
+    """The columns of a numeric CSV file that fdem writes, by header name
+    (float arrays, empty when the file has no rows). columns(header) is the
+    header expected. Every row ends in a newline and has the header's number
+    of fields, each a number (nan allowed, not inf); the first column (t or f)
+    increases. BadFile names the line otherwise."""
+    rows = lines(path)
+    _, text = next(rows, (1, ""))
+    if not text:
+        raise BadFile(path, "the file is empty")
+    header = text.strip().split(",")
+    expected = columns(header)
+    for column, (name, want) in enumerate(zip(header, expected), start=1):
+        if name != want:
+            raise BadFile(path, f"column {column} is {clip(name)}, expected {clip(want)}", 1)
+    if len(header) != len(expected):
+        raise BadFile(path, f"{len(header)} columns, expected {len(expected)}", 1)
+    values = array.array("d")
+    for number, text in rows:
+        if not text.endswith("\n"):
+            raise BadFile(path, "the last row is cut short (no newline)", number)
+        cells = text[:-1].split(",")
+        if len(cells) != len(header):
+            raise BadFile(path, f"{len(cells)} fields, the header has {len(header)}", number)
+        try:
+            values.extend(map(float, cells))
+        except ValueError:
+            column = next(i for i, cell in enumerate(cells) if not_a_number(cell))
+            raise BadFile(path, f"column {column + 1} ({header[column]}): {clip(cells[column])} "
+                          "is not a number", number)
+    data = np.frombuffer(values, dtype=float).reshape(-1, len(header))
+    infinite = np.argwhere(np.isinf(data))
+    if len(infinite):
+        row, column = infinite[0]
+        raise BadFile(path, f"column {column + 1} ({header[column]}): {data[row, column]} is not "
+                      "finite", row + 2)
+    first = data[:, 0]
+    increasing = np.isfinite(first) & np.append(True, first[1:] > first[:-1])
+    if not increasing.all():
+        row = int(np.argmin(increasing))
+        raise BadFile(path, f"column 1 ({header[0]}) must increase from row to row, not be "
+                      f"{first[row]:.17g} here", row + 2)
     return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def sensor_columns(header, sensors):
+    """The header of sensors.csv for these sensor names (None: those of the header)."""
+    if sensors is None:
+        sensors = [c.removesuffix(".ux") for c in header[1::4]]
+    return ["t"] + [f"{s}.{q}" for s in sensors for q in ("ux", "uy", "vx", "vy")]
+
+
+def spectrum_columns(header, sensors):
+    """The header of spectrum.csv for these sensor names (None: those of the header)."""
+    if sensors is None:
+        sensors = [c.removesuffix(".vy_amp") for c in header[1:(len(header) + 1) // 2]]
+    return ["f"] + [f"{s}.vy_amp" for s in sensors] + [f"{s}.vx_amp" for s in sensors]
+
+
+def crack_columns(header):
+    """The header of crack_<C>.csv with as many monitor pairs as header holds."""
+    pairs = range(1, (len(header) - 1) // 2)
+    return ["t"] + [f"{q}{i:02d}" for q in "as" for i in pairs] + ["FN", "FT"]
+
+
+def is_finite(value):
+    """A JSON or TOML number that is a finite double (not nan, inf or a longer integer)."""
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and abs(value) <= sys.float_info.max)
+
+
+# What a setting must be: (said in a message, test).
+TEXT = ("text", lambda v: isinstance(v, str))
+NUMBER = ("a finite number", is_finite)
+POSITIVE = ("a positive number", lambda v: is_finite(v) and v > 0)
+WHOLE = ("a whole number from 1 to 1000", lambda v: type(v) is int and 1 <= v <= 1000)
+COUNT = ("a whole number above 0", lambda v: type(v) is int and v > 0)
+WINDOW = ("[start, end] [s]",
+          lambda v: isinstance(v, list) and len(v) == 2 and all(map(is_finite, v)))
+TAPER = ('"rectangular" or "hann"', lambda v: v in ("rectangular", "hann"))
+TABLE = ("a table", lambda v: isinstance(v, dict))
+TABLES = ("an array of tables",
+          lambda v: isinstance(v, list) and all(isinstance(x, dict) for x in v))
+AMPLITUDES = ("an array of numbers",
+              lambda v: isinstance(v, list) and all(x is None or is_finite(x) for x in v))
+
+
+def setting(path, table, keys, kind, default=None):
+    """The value at keys (table names and array indices) in the JSON or TOML
+    table read from path; default when it is absent or null; BadFile when it
+    is not of kind."""
+    value = table
+    for depth, key in enumerate(keys):
+        holder = list if isinstance(key, int) else dict
+        if not isinstance(value, holder):
+            raise BadFile(path, f"{'.'.join(map(str, keys[:depth]))} is not "
+                          f"{'an array' if holder is list else 'a table'}")
+        if (key >= len(value) if holder is list else key not in value) or value[key] is None:
+            return default
+        value = value[key]
+    what, test = kind
+    if not test(value):
+        raise BadFile(path, f"{'.'.join(map(str, keys))} should be {what}, not {clip(value)}")
+    return value
+
+
+def note_skip(notes, folder, message):
+    """Says on stderr, and later in index.html, what the report leaves out."""
+    print(f"fdem report: {folder}: {message}", file=sys.stderr)
+    notes.append(message)
 
 
 class Windowed:
@@ -102,47 +307,76 @@ class Windowed:
 
 
 class Run:
-    """One run's output folder: what it holds, loaded once."""
+    """One run's output folder: what it holds, loaded once. summary.json must
+    be there; what a missing or empty optional file leaves out is noted in
+    skipped."""
 
     def __init__(self, folder):
         self.folder = folder
         self.figures = os.path.join(folder, "figures")
-        self.summary = self._json("summary.json")
-        self.case = self._toml("case.resolved.toml")
-        self.name = self.summary.get("case", self.case.get("name", os.path.basename(folder)))
-        analysis = self.case.get("analysis", {})
-        self.window = analysis.get("window", [-math.inf, math.inf])
-        self.taper = analysis.get("taper", "rectangular")
-        self.harmonics = analysis.get("harmonics", 5)
-        excitation = self.case.get("excitation", [])
-        self.fundamental = (self.summary.get("analysis", {}).get("fundamental")
-                            or analysis.get("fundamental")
-                            or (excitation[0].get("frequency") if excitation else None))
-        path = os.path.join(folder, "sensors.csv")
-        self.sensors = read_csv(path) if os.path.exists(path) else {}
-        self.sensor_names = [c[:-3] for c in self.sensors if c.endswith(".vy")]
+        self.skipped = []
+        self.summary = read_json(self.path("summary.json"))
+        if os.path.exists(self.path("case.resolved.toml")):
+            self.case = read_toml(self.path("case.resolved.toml"))
+        else:
+            self.case = {}
+            self.skip("case.resolved.toml is missing: drawn with the default analysis settings")
+        self.name = (self.from_summary(("case",), TEXT) or self.from_case(("name",), TEXT)
+                     or os.path.basename(folder))
+        self.window = self.from_case(("analysis", "window"), WINDOW, [-math.inf, math.inf])
+        self.taper = self.from_case(("analysis", "taper"), TAPER, "rectangular")
+        self.harmonics = self.from_case(("analysis", "harmonics"), WHOLE, 5)
+        self.fundamental = (self.from_summary(("analysis", "fundamental"), POSITIVE)
+                            or self.from_case(("analysis", "fundamental"), POSITIVE)
+                            or self.from_case(("excitation", 0, "frequency"), POSITIVE))
+        self.friction = self.from_case(("contact", "friction"), NUMBER)
+        self.crack_pairs = self.from_case(("monitors", "crack_pairs"), COUNT)
+        self.amplitudes = {  # sensor -> its A_k in summary.json (null: nan)
+            s: [math.nan if a is None else a
+                for a in self.from_summary(("sensors", s, "vy", "harmonics"), AMPLITUDES, [])]
+            for s in self.from_summary(("sensors",), TABLE, {})}
+        sensors = self.from_case(("sensors",), TABLES)
+        self.sensor_names = None if sensors is None else [
+            self.from_case(("sensors", i, "name"), TEXT, "") for i in range(len(sensors))]
+        if os.path.exists(self.path("sensors.csv")):
+            self.sensors = read_csv(self.path("sensors.csv"),
+                                    lambda header: sensor_columns(header, self.sensor_names))
+            self.sensor_names = [c[:-3] for c in self.sensors if c.endswith(".vy")]
+        else:
+            self.sensors = None
+            self.skip("sensors.csv is missing: no traces.png")
+        self.snapshots = snapshots(self)
 
-    def _json(self, name):
-        path = os.path.join(self.folder, name)
-        if not os.path.exists(path):
-            return {}
-        with open(path) as f:
-            return json.load(f)
+    def path(self, name):
+        return os.path.join(self.folder, name)
 
-    def _toml(self, name):
-        path = os.path.join(self.folder, name)
-        if not os.path.exists(path):
-            return {}
-        with open(path, "rb") as f:
-            return tomllib.load(f)
+    def from_summary(self, keys, kind, default=None):
+        return setting(self.path("summary.json"), self.summary, keys, kind, default)
+
+    def from_case(self, keys, kind, default=None):
+        return setting(self.path("case.resolved.toml"), self.case, keys, kind, default)
+
+    def skip(self, message):
+        note_skip(self.skipped, self.folder, message)
+
+    def crack_names(self):
+        """The cracks the run monitors, as summary.json and case.resolved.toml name them."""
+        cracks = self.from_case(("geometry", "cracks"), TABLES, [])
+        names = {self.from_case(("geometry", "cracks", i, "name"), TEXT, "")
+                 for i, crack in enumerate(cracks) if crack.get("enabled") is not False}
+        return (names | set(self.from_summary(("cracks",), TABLE, {}))) - {""}
 
     def spectra(self):
         """Sensor name -> (f [Hz], |V_y| [m/s]) from spectrum.csv, else computed."""
-        path = os.path.join(self.folder, "spectrum.csv")
+        path = self.path("spectrum.csv")
         if os.path.exists(path):
-            table = read_csv(path)
-            return {s: (table["f"], table[f"{s}.vy_amp"])
-                    for s in self.sensor_names if f"{s}.vy_amp" in table}
+            table = read_csv(path, lambda header: spectrum_columns(header, self.sensor_names))
+            if len(table["f"]):
+                return {c[:-7]: (table["f"], table[c]) for c in table if c.endswith(".vy_amp")}
+            self.skip("spectrum.csv has no rows: the spectrum is computed from sensors.csv")
+        if self.sensors is None:
+            self.skip("spectrum.csv and sensors.csv are missing: no spectrum.png")
+            return {}
         spectra = {}
         for s in self.sensor_names:
             spectrum = Windowed(self.sensors["t"], self.sensors[f"{s}.vy"], self.window,
@@ -191,7 +425,10 @@ def plot_spectra(ax, spectra, fundamental, count):
 
 def traces_figure(run):
     names = run.sensor_names
-    if not names or len(run.sensors["t"]) == 0:
+    if run.sensors is None or not names:
+        return None
+    if len(run.sensors["t"]) == 0:
+        run.skip("sensors.csv has no rows: no traces.png")
         return None
     fig, axes = plt.subplots(len(names), 1, sharex=True, squeeze=False,
                              figsize=(8, 1.2 + 2.2 * len(names)))
@@ -213,7 +450,7 @@ def spectrum_figure(run, spectra):
     fig, ax = plt.subplots(figsize=(8, 4.5))
     plot_spectra(ax, spectra, run.fundamental, run.harmonics)
     for i, s in enumerate(spectra):
-        harmonics = run.summary.get("sensors", {}).get(s, {}).get("vy", {}).get("harmonics")
+        harmonics = run.amplitudes.get(s)
         if harmonics and run.fundamental:
             k = np.arange(1, len(harmonics) + 1)
             ax.plot(k * run.fundamental / 1e3, harmonics, "o", markerfacecolor="none",
@@ -240,6 +477,7 @@ def crack_figures(run, crack, data):
     s = sorted(c for c in data if c.startswith("s") and c[1:].isdigit())
     t = data["t"]
     if len(t) == 0:
+        run.skip(f"crack_{crack}.csv has no rows: no crack_{crack}*.png")
         return []
     figures = []
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(9, 6.5))
@@ -255,7 +493,7 @@ def crack_figures(run, crack, data):
     figures.append(run.save(fig, f"crack_{crack}.png"))
 
     fig, ax = plt.subplots(figsize=(9, 4))
-    mu = run.case.get("contact", {}).get("friction")
+    mu = run.friction
     if mu is not None:
         ax.plot(t * 1e3, mu * data["FN"], color="0.6", linestyle="--", linewidth=1.5,
                 label=f"mu F_N (mu = {mu:g})")
@@ -288,27 +526,58 @@ def crack_figures(run, crack, data):
     return figures
 
 
+def data_array(path, piece, where, kind):
+    """The numbers of a DataArray of a VTU piece, three to a row."""
+    element = None if piece is None else piece.find(where)
+    if element is None:
+        raise BadFile(path, f"no UnstructuredGrid/Piece/{where}")
+    try:
+        return np.array((element.text or "").split(), kind).reshape(-1, 3)
+    except (ValueError, OverflowError):
+        raise BadFile(path, f"{where} should hold numbers, three to a point or a triangle")
+
+
 def read_vtu(path):
     """Points (x, y) [m], triangles and velocity (vx, vy) [m/s] of an ASCII VTU file."""
-    piece = ElementTree.parse(path).getroot().find("UnstructuredGrid/Piece")
-    points = np.array(piece.find("Points/DataArray").text.split(), float).reshape(-1, 3)
-    cells = np.array(piece.find("Cells/DataArray[@Name='connectivity']").text.split(), int)
-    velocity = piece.find("PointData/DataArray[@Name='velocity']")
-    v = np.array(velocity.text.split(), float).reshape(-1, int(velocity.get("NumberOfComponents")))
-    return points[:, :2], cells.reshape(-1, 3), v[:, :2]
+    piece = read_xml(path).find("UnstructuredGrid/Piece")
+    points = data_array(path, piece, "Points/DataArray", float)
+    cells = data_array(path, piece, "Cells/DataArray[@Name='connectivity']", int)
+    v = data_array(path, piece, "PointData/DataArray[@Name='velocity']", float)
+    if len(cells) == 0 or cells.min() < 0 or cells.max() >= len(points):
+        raise BadFile(path, f"the triangles should join the {len(points)} points")
+    if len(v) != len(points):
+        raise BadFile(path, f"{len(v)} velocities for {len(points)} points")
+    if not (np.isfinite(points).all() and np.isfinite(v).all()):
+        raise BadFile(path, "a point or a velocity is not finite")
+    return points[:, :2], cells, v[:, :2]
+
+
+def pvd_series(path, folder):
+    """(t [s], VTU path) of each DataSet of a fields.pvd file."""
+    series = []
+    for number, dataset in enumerate(read_xml(path).iter("DataSet"), start=1):
+        try:
+            series.append((float(dataset.get("timestep")),
+                           os.path.join(folder, dataset.get("file"))))
+        except (TypeError, ValueError):
+            raise BadFile(path, f"DataSet {number} should have a file and a numeric timestep")
+    return series
 
 
 def snapshots(run):
     """(time or None, vtu path) of the snapshots to show: up to 4, evenly over
     the last excitation period when the series spans one."""
-    pvd = os.path.join(run.folder, "fields.pvd")
+    pvd = run.path("fields.pvd")
     if os.path.exists(pvd):
-        series = [(float(d.get("timestep")), os.path.join(run.folder, d.get("file")))
-                  for d in ElementTree.parse(pvd).getroot().iter("DataSet")]
+        series = pvd_series(pvd, run.folder)
     else:
-        folder = os.path.join(run.folder, "fields")
-        series = [(None, os.path.join(folder, f)) for f in
-                  sorted(os.listdir(folder)) if f.endswith(".vtu")] if os.path.isdir(folder) else []
+        folder = run.path("fields")
+        series = [(None, os.path.join(folder, f)) for f in sorted(list_folder(folder))
+                  if f.endswith(".vtu")] if os.path.isdir(folder) else []
+    missing = [path for _, path in series if not os.path.exists(path)]
+    if missing:
+        run.skip(f"{len(missing)} snapshot file(s) of fields.pvd are missing (the first: "
+                 f"{os.path.relpath(missing[0], run.folder)}): fields.png leaves them out")
     series = [x for x in series if os.path.exists(x[1])]
     if run.fundamental and series and series[-1][0] is not None:
         start = series[-1][0] - 1 / run.fundamental
@@ -331,7 +600,7 @@ def plot_fields_row(axes, shots, meshes, limit):
 
 
 def fields_figure(run):
-    shots = snapshots(run)
+    shots = run.snapshots
     if not shots:
         return None
     meshes = [read_vtu(path) for _, path in shots]
@@ -346,8 +615,7 @@ def fields_figure(run):
 def sweep_fields_figure(folder, runs):
     """The paper's Fig. 5: one row of snapshots per point that has them, on
     one colour scale, so the intact plate and the cracked one compare."""
-    rows = [(label, snapshots(run)) for label, run in runs]
-    rows = [(label, shots) for label, shots in rows if shots]
+    rows = [(label, run.snapshots) for label, run in runs if run.snapshots]
     if len(rows) < 2:
         return ""
     meshes = [[read_vtu(path) for _, path in shots] for _, shots in rows]
@@ -395,22 +663,28 @@ def show_cell(text):
 
 def key_numbers(run):
     rows = list(flatten(run.summary))
-    for s, v in run.summary.get("sensors", {}).items():
-        h = v.get("vy", {}).get("harmonics")
-        if h and len(h) >= 2 and h[0]:
+    for s, h in run.amplitudes.items():
+        if len(h) >= 2 and h[0]:
             rows.append((f"sensors.{s}.vy.A2/A1", h[1] / h[0]))
     return rows
 
 
-def write_html(folder, title, body):
+def write_html(folder, title, body, skipped):
+    """index.html; skipped: what the report left out, said at the top."""
+    if skipped:
+        body = ("<div class='skipped'><b>Missing or empty files</b><ul>"
+                + "".join(f"<li>{html.escape(m)}</li>" for m in skipped) + "</ul></div>\n" + body)
     page = ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
             f"<title>{html.escape(title)}</title><style>"
             "body{font-family:sans-serif;margin:2em;max-width:1100px}"
             "img{max-width:100%;display:block;margin:1em 0}"
             "table{border-collapse:collapse;font-size:90%}"
             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}"
+            ".skipped{background:#fff4d6;border:1px solid #e0b84c;padding:0.3em 1em}"
             f"</style></head><body>\n<h1>{html.escape(title)}</h1>\n{body}</body></html>\n")
-    with open(os.path.join(folder, "index.html"), "w") as f:
+    # A folder name that is not UTF-8 is written escaped, not refused.
+    with open(os.path.join(folder, "index.html"), "w", encoding="utf-8",
+              errors="backslashreplace") as f:
         f.write(page)
 
 
@@ -425,27 +699,57 @@ def run_report(folder):
     run = Run(folder)
     spectra = run.spectra()
     figures = [traces_figure(run), spectrum_figure(run, spectra)]
-    for name in sorted(os.listdir(folder)):
-        if name.startswith("crack_") and name.endswith(".csv"):
-            figures += crack_figures(run, name[6:-4], read_csv(os.path.join(folder, name)))
+    cracks = {n[6:-4] for n in list_folder(folder) if n.startswith("crack_") and n.endswith(".csv")}
+    for crack in sorted(cracks | run.crack_names()):
+        path = run.path(f"crack_{crack}.csv")
+        if not os.path.exists(path):
+            run.skip(f"crack_{crack}.csv is missing: no crack_{crack}*.png")
+            continue
+        data = read_csv(path, crack_columns)
+        pairs = (len(data) - 3) // 2
+        if run.crack_pairs not in (None, pairs):
+            raise BadFile(path, f"{pairs} monitor pairs, case.resolved.toml has "
+                          f"monitors.crack_pairs = {run.crack_pairs}", 1)
+        figures += crack_figures(run, crack, data)
     figures.append(fields_figure(run))
     numbers = table_html(["summary.json", "value"],
                          [(html.escape(k), html.escape(show(v))) for k, v in key_numbers(run)])
     images = "".join(f"<img src='{f}' alt='{f}'>\n" for f in figures if f)
-    write_html(folder, f"fdem run: {run.name}", images + "<h2>Key numbers</h2>\n" + numbers)
+    write_html(folder, f"fdem run: {run.name}", images + "<h2>Key numbers</h2>\n" + numbers,
+               run.skipped)
     return run, spectra
 
 
+def read_sweep_csv(path):
+    """The header and the rows of a sweep.csv, each row as long as the header
+    and naming a point's folder."""
+    reader = csv.reader(io.StringIO(read_text(path), newline=""), strict=True)
+    try:
+        header = next(reader, [])
+        if (header[:1] != ["point"] or "status" not in header[:-1]
+                or header[header.index("status") + 1] != "exit"):
+            raise BadFile(path, "the header should be point, the swept keys, status, exit, ...", 1)
+        rows = []
+        for row in reader:
+            if len(row) != len(header):
+                raise BadFile(path, f"{len(row)} fields, the header has {len(header)}",
+                              reader.line_num)
+            if row[0] in ("", ".", "..") or "/" in row[0] or "\0" in row[0]:
+                raise BadFile(path, f"point {clip(row[0])} is not a folder name", reader.line_num)
+            rows.append(row)
+    except csv.Error as e:
+        raise BadFile(path, str(e), reader.line_num)
+    return header, rows
+
+
 def sweep_report(folder):
-    with open(os.path.join(folder, "sweep.csv"), newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        rows = list(reader)
+    header, rows = read_sweep_csv(os.path.join(folder, "sweep.csv"))
     keys = header[1:header.index("status")]
     spectra = {}
     fundamental, count = None, 5
     cells = []
     runs = []
+    skipped = []
     for row in rows:
         point = row[0]
         link = html.escape(point)
@@ -454,10 +758,12 @@ def sweep_report(folder):
             link = f"<a href='{html.escape(point)}/index.html'>{link}</a>"
             label = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, row[1:]) if v)
             runs.append((label or point, run))
-            if run.sensor_names and run.sensor_names[0] in run_spectra:
-                spectra[label or point] = run_spectra[run.sensor_names[0]]
+            if run_spectra:  # the first sensor's
+                spectra[label or point] = next(iter(run_spectra.values()))
                 fundamental = fundamental or run.fundamental
                 count = run.harmonics
+        elif row[header.index("status")] == "complete":
+            note_skip(skipped, folder, f"{point}/summary.json is missing: no report of {point}")
         measured = header.index("exit") + 1
         cells.append([link] + [html.escape(c) for c in row[1:measured]] +
                      [html.escape(show_cell(c)) for c in row[measured:]])
@@ -475,7 +781,7 @@ def sweep_report(folder):
         body += "<img src='figures/spectra.png' alt='spectra'>\n"
     body += sweep_fields_figure(folder, runs)
     body += "<h2>sweep.csv</h2>\n" + table_html(header, cells)
-    write_html(folder, f"fdem sweep: {os.path.basename(os.path.abspath(folder))}", body)
+    write_html(folder, f"fdem sweep: {os.path.basename(os.path.abspath(folder))}", body, skipped)
 
 
 def kind(folder):
@@ -501,14 +807,14 @@ def collection_report(folder, parts):
             if os.path.exists(os.path.join(path, image)):
                 src = html.escape(f"{name}/{image}")
                 body += f"<a href='{html.escape(name)}/index.html'><img src='{src}' alt='{src}'></a>\n"
-    write_html(folder, f"fdem: {os.path.basename(os.path.abspath(folder))}", body)
+    write_html(folder, f"fdem: {os.path.basename(os.path.abspath(folder))}", body, [])
 
 
 def main(argv):
     if len(argv) != 2:
         fail("usage: fdem_report.py OUTDIR")
     folder = argv[1]
-    parts = sorted(d for d in os.listdir(folder) if kind(os.path.join(folder, d))) \
+    parts = sorted(d for d in list_folder(folder) if kind(os.path.join(folder, d))) \
         if os.path.isdir(folder) else []
     if kind(folder) == "sweep":
         sweep_report(folder)
@@ -523,4 +829,14 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    try:
+        main(sys.argv)
+    except BadFile as bad:
+        fail(bad)
+    except OSError as e:  # reading errors are BadFile: this is a figure or index.html
+        print(f"fdem report: cannot write {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(4)
+    except Exception as e:
+        message = f"{type(e).__name__}: {e}".replace("\n", " ")
+        print(f"fdem report: internal error (a bug in fdem_report.py): {message}", file=sys.stderr)
+        sys.exit(1)
