@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -47,8 +48,11 @@ int write_report(const std::string& output_dir) {
   if (posix_spawn(&pid, report_python, nullptr, nullptr, argv.data(), environ) != 0)
     throw InputError(std::string("cannot start ") + report_python);
   int wait_status = 0;
-  if (waitpid(pid, &wait_status, 0) != pid || !WIFEXITED(wait_status)) return exit_internal;
-  return WEXITSTATUS(wait_status);
+  if (waitpid(pid, &wait_status, 0) != pid) return exit_internal;
+  if (WIFSIGNALED(wait_status))
+    std::fprintf(stderr, "fdem report: %s was killed by signal %d\n", report_python,
+                 WTERMSIG(wait_status));
+  return WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : exit_internal;
 }
 
 }  // namespace fdem

@@ -14,8 +14,12 @@ inline constexpr const char* report_python = "/usr/bin/python3";
 /// the running executable, where the build copies it.
 /// It writes `output_dir/index.html` and `output_dir/figures/*.png` (see
 /// the script's docstring for the figures). Returns the script's exit
-/// status: 0, or 2 when `output_dir` is neither a run nor a sweep folder
-/// or numpy/matplotlib are missing (the message says what to install).
+/// status: 0, also when optional files were missing (the script says what
+/// it left out); 2 when `output_dir` is neither a run nor a sweep folder,
+/// when one of its files is not what fdem writes (the message names the
+/// file and line) or numpy/matplotlib are missing (the message says what to
+/// install); 4 when a figure cannot be written; 1 for an error inside the
+/// script, or when Python is killed by a signal.
 /// Throws InputError when `output_dir` is not a folder or Python or the
 /// script cannot be found.
 int write_report(const std::string& output_dir);
