@@ -174,8 +174,10 @@ TEST(CheckAndOrient, RejectsADegenerateTriangleNamingItsId) {
   m.triangle_ids = {7, 1234};
   expect_input_error([&] { check_and_orient(m, "part.msh"); },
                      "part.msh: element 1234 is degenerate");
-  // A sliver just above the threshold passes: area 5e-11 of l^2 = 1.
-  m.y[3] = 1e-10;
+  // A sliver just above the threshold passes: area 5e-11 of l^2 = 1. (It
+  // lies below the edge (0, 0)-(1, 0), the other triangle above it: on the
+  // same side, they would overlap.)
+  m.y[3] = -1e-10;
   EXPECT_NO_THROW(check_and_orient(m, "part.msh"));
 }
 

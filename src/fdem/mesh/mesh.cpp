@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/mesh/mesh_overlap.hpp"
 
 namespace fdem {
 
@@ -88,18 +89,20 @@ void check_and_orient(Mesh& mesh, const std::string& source) {
 
   // Renumber away the nodes no triangle uses (points, stray Gmsh nodes),
   // keeping the order of the others so that sorted lists stay sorted.
-  if (std::find(used.begin(), used.end(), 0) == used.end()) return;
-  std::vector<int32_t> new_index(n, -1);
-  std::size_t kept = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!used[a]) continue;
-    mesh.x[kept] = mesh.x[a];
-    mesh.y[kept] = mesh.y[a];
-    new_index[a] = static_cast<int32_t>(kept++);
+  if (std::find(used.begin(), used.end(), 0) != used.end()) {
+    std::vector<int32_t> new_index(n, -1);
+    std::size_t kept = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!used[a]) continue;
+      mesh.x[kept] = mesh.x[a];
+      mesh.y[kept] = mesh.y[a];
+      new_index[a] = static_cast<int32_t>(kept++);
+    }
+    mesh.x.resize(kept);
+    mesh.y.resize(kept);
+    renumber_nodes(mesh, new_index);
   }
-  mesh.x.resize(kept);
-  mesh.y.resize(kept);
-  renumber_nodes(mesh, new_index);
+  check_no_overlap(mesh, source);
 }
 
 void renumber_nodes(Mesh& mesh, const std::vector<int32_t>& new_index) {

@@ -34,7 +34,8 @@ struct CrackFaces {
 
 /// A 2D mesh of three-node triangles in the reference configuration.
 /// Invariants after `check_and_orient`: every triangle is counter-clockwise
-/// with positive area, and every node belongs to at least one triangle.
+/// with positive area, every node belongs to at least one triangle, and no
+/// triangles overlap where they share nodes (check_no_overlap).
 struct Mesh {
   std::vector<double> x;  ///< reference x of each node [m]
   std::vector<double> y;  ///< reference y of each node [m]
@@ -61,8 +62,10 @@ struct MeshStats {
 
 /// Orients every triangle counter-clockwise (swapping two nodes where the
 /// area is negative) and rejects a degenerate triangle, one whose area is
-/// below 1e-12 of its squared longest edge, naming its id in `source`.
-/// Throws InputError.
+/// below 1e-12 of its squared longest edge, naming its id in `source`;
+/// drops the nodes no triangle uses; then rejects triangles that overlap
+/// where they share nodes (check_no_overlap, mesh_overlap.hpp). Throws
+/// InputError.
 void check_and_orient(Mesh& mesh, const std::string& source);
 
 /// Replaces every node index n in the triangles, boundaries and cracks by
