@@ -122,6 +122,19 @@ TEST(InputFileCli, AFifoAsCheckpointIsRefusedOnResume) {
       << r.err;
 }
 
+TEST(InputFileCli, AFifoAsTheResolvedCaseIsRefusedOnResume) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_input_fifo_resolved");
+  ASSERT_EQ(fdem::test::fdem("run " + kPlate + " --quiet -o " + dir.string()).status, 0);
+  fs::remove(dir / "case.resolved.toml");
+  ASSERT_EQ(::mkfifo((dir / "case.resolved.toml").c_str(), 0600), 0);
+  const Result r = fdem_bounded("run --resume " + dir.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("case.resolved.toml: cannot read it (--resume needs the output folder of a "
+                       "run): it is a FIFO"),
+            std::string::npos)
+      << r.err;
+}
+
 // Gmsh reads a file whose first line is no mesh header as a .geo script,
 // whatever its name, and after a mesh it runs the script "<mesh>.opt"; a
 // script may run any command (SystemCall) and write any file.

@@ -77,7 +77,12 @@ class FanCheck {
   /// "(x, y)": where node `n` is (an imported mesh's node indices are not
   /// its file's tags).
   std::string at(int32_t n) const {
-    return "(" + number(mesh_.x[n]) + ", " + number(mesh_.y[n]) + ")";
+    std::string where(1, '(');  // (appended, not "(" + ...: GCC 12 warns on that falsely)
+    where += number(mesh_.x[n]);
+    where += ", ";
+    where += number(mesh_.y[n]);
+    where += ')';
+    return where;
   }
 
   /// "A, B and C": the ids of `elements`, the first ten of them.

@@ -9,11 +9,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "fdem/core/error.hpp"
 #include "fdem/core/interrupt.hpp"
@@ -21,6 +19,7 @@
 #include "fdem/io/checkpoint.hpp"
 #include "fdem/io/field_writer.hpp"
 #include "fdem/io/folder_lock.hpp"
+#include "fdem/io/input_file.hpp"
 #include "fdem/io/progress.hpp"
 #include "fdem/io/run_folder.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
@@ -350,12 +349,9 @@ std::string checkpoint_path(const std::string& output_dir) {
 
 Case read_resume_case(const std::string& output_dir, std::string* resolved) {
   const std::string toml = output_dir + "/case.resolved.toml";
-  std::ifstream file(toml, std::ios::binary);
-  if (!file)
-    throw InputError(toml + ": cannot read it; --resume needs the output folder of a run");
-  std::ostringstream text;
-  text << file.rdbuf();
-  *resolved = text.str();
+  *resolved = InputFile(toml, toml + ": cannot read it (--resume needs the output folder of a run): ",
+                        kMaxTomlBytes)
+                  .read();
   const std::string path = checkpoint_path(output_dir);
   const Checkpoint k = read_checkpoint(path, checkpoint_fingerprint(*resolved));
   BinaryReader in(k.payload, path);

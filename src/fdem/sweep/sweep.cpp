@@ -2,15 +2,14 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "fdem/core/error.hpp"
 #include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/io/folder_lock.hpp"
+#include "fdem/io/input_file.hpp"
 #include "fdem/solver/run_case.hpp"
 #include "fdem/sweep/sweep_table.hpp"
 
@@ -20,13 +19,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
-/// The text of `path`, or nullopt when it cannot be read.
+/// The text of `path`, or nullopt when it is not a readable regular file
+/// (InputFile: a FIFO planted in a point's folder is not waited on).
 std::optional<std::string> read_text(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return std::nullopt;
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  try {
+    return read_input_file(path.string(), "file", kMaxTomlBytes);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
 }
 
 /// The folder's summary.json, or null when it is absent or not JSON.
