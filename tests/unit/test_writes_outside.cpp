@@ -1,5 +1,5 @@
-// What fdem writes outside its output folder: nothing but the mesh cache
-// (issue 13, item 7). Gmsh loads FLTK, which rewrote its preference files
+// What fdem writes outside its output folder: nothing but its cache folder
+// (the mesh cache; matplotlib's for fdem report) (issue 13, item 7). Gmsh loads FLTK, which rewrote its preference files
 // /etc/fltk/fltk.org/fltk.prefs and $HOME/.fltk/fltk.org/fltk.prefs on every
 // run that meshed. Each test traces a real fdem, its reader child included,
 // with strace, HOME at a scratch folder and the mesh cache off.
@@ -64,12 +64,17 @@ std::vector<std::string> paths_written(const std::string& args, const fs::path& 
   return paths;
 }
 
-/// Expects every path to lie in `out` (or be /dev/null).
-void expect_inside(const std::vector<std::string>& paths, const fs::path& out) {
+/// Expects every path to lie in `out` or in `cache` (when given; its
+/// parent may be made), or to be /dev/null.
+void expect_inside(const std::vector<std::string>& paths, const fs::path& out,
+                   const fs::path& cache = {}) {
   EXPECT_FALSE(paths.empty()) << "the trace shows no write at all: is it parsed right?";
-  const std::string prefix = out.string() + "/";
+  const auto in = [](const std::string& p, const fs::path& folder) {
+    return !folder.empty() && (p == folder.string() || p.rfind(folder.string() + "/", 0) == 0);
+  };
   for (const std::string& p : paths)
-    EXPECT_TRUE(p == out.string() || p.rfind(prefix, 0) == 0 || p == "/dev/null")
+    EXPECT_TRUE(in(p, out) || in(p, cache) || (!cache.empty() && p == cache.parent_path()) ||
+                p == "/dev/null")
         << "fdem wrote outside " << out << ": " << p;
 }
 
@@ -101,6 +106,19 @@ TEST(WritesOutside, RunningAnImportedMeshWritesOnlyTheOutputFolder) {
   expect_inside(
       paths_written("run " + (dir / "imported.toml").string() + " --quiet -o " + out.string(), dir),
       out);
+}
+
+// matplotlib kept its configuration and font cache in ~/.config/matplotlib
+// and ~/.cache/matplotlib; fdem report gives it fdem's cache folder.
+TEST(WritesOutside, AReportWritesOnlyItsFolderAndFdemsCache) {
+  if (const std::string why = strace_unusable(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path dir = fdem::test::scratch_dir("fdem_writes_report");
+  const fs::path out = dir / "out";
+  const std::string plate = std::string(FDEM_TEST_DATA) + "/small_plate.toml";
+  ASSERT_EQ(fdem::test::fdem("run " + plate + " --quiet -o " + out.string()).status, 0);
+  unsetenv("XDG_CACHE_HOME");
+  unsetenv("MPLCONFIGDIR");
+  expect_inside(paths_written("report " + out.string(), dir), out, dir / "home/.cache/fdem");
 }
 
 }  // namespace

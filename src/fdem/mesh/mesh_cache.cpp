@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "fdem/core/cache_dir.hpp"
 #include "fdem/core/checksum.hpp"
 #include "fdem/core/error.hpp"
 #include "fdem/io/atomic_file.hpp"
@@ -117,11 +118,8 @@ std::optional<Mesh> mesh_of(const std::string& bytes, const std::string& key,
 std::string mesh_cache_dir() {
   if (const char* dir = std::getenv("FDEM_MESH_CACHE"); dir && *dir)
     return std::string(dir) == "off" ? "" : dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-    return std::string(xdg) + "/fdem/meshes";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::string(home) + "/.cache/fdem/meshes";
-  return "";
+  const std::string cache = fdem_cache_dir();
+  return cache.empty() ? "" : cache + "/meshes";
 }
 
 void trim_mesh_cache(const std::string& dir, std::uintmax_t max_bytes, const std::string& keep) {

@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "fdem/core/cache_dir.hpp"
 #include "fdem/core/error.hpp"
 #include "fdem/io/folder_lock.hpp"
 #include "fdem/io/run_folder.hpp"
@@ -50,6 +52,18 @@ std::vector<std::unique_ptr<FolderLock>> lock_report_folders(const fs::path& dir
   return locks;
 }
 
+/// The environment of the report's Python: fdem's own, with matplotlib's
+/// configuration and font cache (MPLCONFIGDIR, unless it is set) in fdem's
+/// cache folder instead of ~/.config/matplotlib and ~/.cache/matplotlib.
+std::vector<std::string> report_environment() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) env.emplace_back(*e);
+  const std::string cache = fdem_cache_dir();
+  if (!std::getenv("MPLCONFIGDIR") && !cache.empty())
+    env.push_back("MPLCONFIGDIR=" + cache + "/matplotlib");
+  return env;
+}
+
 }  // namespace
 
 int write_report(const std::string& output_dir) {
@@ -65,8 +79,12 @@ int write_report(const std::string& output_dir) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env = report_environment();
+  std::vector<char*> envp;
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawn(&pid, report_python, nullptr, nullptr, argv.data(), environ) != 0)
+  if (posix_spawn(&pid, report_python, nullptr, nullptr, argv.data(), envp.data()) != 0)
     throw InputError(std::string("cannot start ") + report_python);
   int wait_status = 0;
   if (waitpid(pid, &wait_status, 0) != pid) return exit_internal;
