@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "fdem/core/error.hpp"
 #include "fdem/mesh/bodies.hpp"
@@ -63,6 +64,54 @@ TEST(TimeStep, AutoIsSafetyTimesTheCourantLimit) {
   EXPECT_NEAR(sim.stable().dt, h / cp, 1e-12 * h / cp);
   EXPECT_DOUBLE_EQ(sim.dt(), 0.4 * sim.stable().dt);
   EXPECT_EQ(sim.total_steps(), std::size_t(std::ceil(1e-7 / sim.dt() - 1e-9)));
+}
+
+/// The message of the InputError that setting up `c` throws, or "" when none.
+std::string set_up_error(const Case& c) {
+  try {
+    Simulation sim(c, test::structured_rectangle(1e-3, 1e-3, 4, 4));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A step count beyond 2^53 (or none at all: duration / dt overflows) is
+// refused naming the keys that gave it, time.duration and time.dt, or for
+// the automatic dt what made it tiny (before, the count overflowed and the
+// message blamed analysis.window for -9223372036854775808 samples).
+TEST(TimeStep, TooManyStepsNameTheKeysThatGaveThem) {
+  Case c = short_case();
+  c.time.dt = 5e-324;
+  EXPECT_NE(set_up_error(c).find("time.duration = 1e-07 s at time.dt = 4.941e-324 s gives no "
+                                 "finite number of steps, more than 2^53 = 9.007e+15"),
+            std::string::npos)
+      << set_up_error(c);
+  c.time.dt = 1e-9;
+  c.time.duration = 1e308;
+  EXPECT_NE(set_up_error(c).find("time.duration = 1e+308 s at time.dt = 1e-09 s"),
+            std::string::npos)
+      << set_up_error(c);
+  c.time.dt.reset();
+  c.time.duration = 1e-7;
+  c.material.youngs_modulus = 1e308;
+  const std::string tiny = set_up_error(c);
+  EXPECT_NE(tiny.find("at the automatic time step"), std::string::npos) << tiny;
+  EXPECT_NE(tiny.find("material.youngs_modulus = 1e+308 Pa"), std::string::npos) << tiny;
+  EXPECT_NE(tiny.find("steps, more than 2^53"), std::string::npos) << tiny;
+}
+
+// 2^53 steps are the most: a run of exactly that many is set up.
+TEST(TimeStep, TwoToThe53StepsAreTheMost) {
+  Case c = short_case();
+  c.time.dt = 1.0;
+  c.time.allow_unstable = true;
+  c.time.duration = 9007199254740992.0;
+  EXPECT_EQ(Simulation(c, test::structured_rectangle(1e-3, 1e-3, 2, 2)).total_steps(),
+            std::size_t(1) << 53);
+  c.time.duration = 9007199254740994.0;  // the next double
+  EXPECT_NE(set_up_error(c).find("gives 9.007e+15 steps, more than 2^53"), std::string::npos)
+      << set_up_error(c);
 }
 
 }  // namespace

@@ -66,6 +66,46 @@ void limit_by_contact(StableStep& stable, double k_point, const ContactSpec& spe
   if (stable.dt_contact < stable.dt) stable.dt = stable.dt_contact;
 }
 
+/// The most steps of a run: 2^53, below which the step index n, and so
+/// t = n dt, is exact in a double.
+constexpr double kMaxSteps = 9007199254740992.0;
+
+/// The steps of a run of c.time.duration at dt [s]: the last step starts
+/// before `duration`; 1e-9 absorbs round-off in duration / dt so that an
+/// exact multiple does not gain a step. Throws InputError above kMaxSteps,
+/// naming the keys that gave duration and dt (the automatic dt comes from
+/// `stable`, the element or the contact limit).
+std::size_t step_count(const Case& c, double dt, const StableStep& stable) {
+  const double steps = std::ceil(c.time.duration / dt - 1e-9);
+  if (steps <= kMaxSteps) return std::size_t(steps);
+  const MaterialSpec& m = c.material;
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << "time.duration = " << c.time.duration << " s at ";
+  if (c.time.dt) {
+    msg << "time.dt = " << dt << " s";
+  } else {
+    msg << "the automatic time step " << dt << " s (time.safety = " << c.time.safety << " x ";
+    if (stable.dt < stable.dt_element)
+      msg << "the contact limit of contact.penalty = " << c.contact.penalty << " Pa";
+    else
+      msg << "the element limit at element " << stable.critical_id << ", altitude "
+          << stable.min_altitude << " m, of material.youngs_modulus = " << m.youngs_modulus
+          << " Pa, material.density = " << m.density
+          << " kg/m^3, material.viscous_damping = " << m.viscous_damping
+          << " Pa s and material.mass_damping = " << m.mass_damping << " 1/s";
+    msg << ")";
+  }
+  if (std::isfinite(steps))
+    msg << " gives " << steps << " steps,";
+  else
+    msg << " gives no finite number of steps,";
+  msg << " more than 2^53 = " << kMaxSteps
+      << " (the step count must stay exact in a double); shorten time.duration";
+  if (c.time.dt) msg << " or raise time.dt";
+  throw InputError(msg.str());
+}
+
 std::string format_seconds(double s) {
   std::ostringstream o;
   o.precision(4);
@@ -109,9 +149,7 @@ Simulation::Simulation(const Case& c, Mesh mesh)
   } else {
     dt_ = c.time.safety * stable_.dt;
   }
-  // The last step starts before `duration`; 1e-9 absorbs round-off in
-  // duration / dt so that an exact multiple does not gain a step.
-  total_steps_ = std::size_t(std::ceil(c.time.duration / dt_ - 1e-9));
+  total_steps_ = step_count(c, dt_, stable_);
 
   const std::size_t dofs = 2 * mesh_.node_count();
   block_kinetic_.assign(std::size_t(node_split_.units()), 0.0);

@@ -61,7 +61,8 @@ class Simulation {
  public:
   /// Sets up mesh-dependent data, the time step, boundary conditions and
   /// initial velocities. Throws InputError for bad references (boundary,
-  /// region, sensor) or a fixed dt above the stable limit.
+  /// region, sensor), a fixed dt above the stable limit, or a run of more
+  /// than 2^53 steps (naming time.duration and what set dt).
   Simulation(const Case& c, Mesh mesh);
 
   /// Advances one step, t^n -> t^{n+1}:
