@@ -401,6 +401,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"friction", "[contact]\nfriction = -0.1\n", "contact.friction: must be >= 0"},
         BadSnippet{"points_per_edge", "[contact]\npoints_per_edge = 0\n",
                    "contact.points_per_edge: must be >= 1, got 0"},
+        BadSnippet{"points_per_edge_65", "[contact]\npoints_per_edge = 65\n",
+                   "contact.points_per_edge: must be <= 64, got 65"},
+        BadSnippet{"points_per_edge_huge", "[contact]\npoints_per_edge = 2147483647\n",
+                   "contact.points_per_edge: must be <= 64, got 2147483647"},
         BadSnippet{"surfaces", "[contact]\nsurfaces = \"faces\"\n",
                    "contact.surfaces: unknown value \"faces\" (valid: \"cracks\", \"all\")"},
         BadSnippet{"skin", "[contact]\nskin = -1e-6\n", "contact.skin: must be >= 0"},
@@ -436,6 +440,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"sensor_name_long", "[[sensors]]\nname = \"" + std::string(256, 's') + "\"\n",
                    "sensors.0.name: is 256 bytes long, more than 255"}),
     [](const ::testing::TestParamInfo<BadSnippet>& info) { return info.param.label; });
+
+// 64 target points per edge are the most (kMaxPointsPerEdge).
+TEST(CaseReader, SixtyFourPointsPerEdgeAreTheMost) {
+  EXPECT_EQ(parse(minimal, {"contact.points_per_edge=64"}).contact.points_per_edge, 64);
+}
 
 // The longest names whose files can be made: out/<name>, and crack_<name>.csv
 // up to the report's crack_<name>_harmonics.png, 255 bytes.

@@ -8,6 +8,7 @@
 
 #include "fdem/core/error.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
+#include "fdem/probe/crack_monitor.hpp"
 #include "fdem/solver/resource_limits.hpp"
 
 #include "support/expect_input_error.hpp"
@@ -79,8 +80,8 @@ TEST(ResourceLimits, TheOutputEstimateErrsHighByLessThanHalf) {
   EXPECT_EQ(e.snapshots, snapshots);
   EXPECT_GT(e.snapshot * double(e.snapshots) / vtu, 0.95);
   EXPECT_LT(e.snapshot * double(e.snapshots) / vtu, 1.5);
-  EXPECT_GT(e.csv / csv, 0.95);
-  EXPECT_LT(e.csv / csv, 1.5);
+  EXPECT_GT(e.csv() / csv, 0.95);
+  EXPECT_LT(e.csv() / csv, 1.5);
 }
 
 TEST(ResourceLimits, TooMuchOutputIsRefusedBeforeTheRunNamingTheKeys) {
@@ -107,6 +108,79 @@ TEST(ResourceLimits, BadLimitsNameTheirKey) {
                      "output.checkpoint_every: must be >= 0");
   expect_input_error(read_with("limits.max_element=1"),
                      "unknown key 'limits.max_element' (did you mean 'limits.max_elements'?)");
+}
+
+// Counts that size the output are refused before anything is allocated,
+// naming their key: 2^31 - 1 monitor pairs (2 * crack_pairs overflowed
+// an int and the estimate passed; the run then grew for a minute and died
+// of bad_alloc), a billion harmonics of a fundamental below the window's
+// resolution (each one in summary.json), and a snapshot every step of a
+// run of 5e13 steps, which the estimate once counted one step at a time.
+TEST(ResourceLimits, CountsThatSizeTheOutputAreRefusedAtOnceNamingTheirKey) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_limits_counts");
+  const auto run = [&](const std::string& sets) {
+    return fdem("run " + kCracked + " -o " + dir.string() + " --quiet" + sets);
+  };
+  auto r = run(" --set monitors.crack_pairs=2147483647");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("crack_*.csv: 5.15e+03 GB"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("monitors.crack_pairs = 2147483647"), std::string::npos) << r.err;
+  r = run(" --set analysis.fundamental=1e-3 --set analysis.harmonics=1000000000");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("harmonics in summary.json: 288 GB"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("analysis.harmonics = 1000000000"), std::string::npos) << r.err;
+  r = run(" --set material.youngs_modulus=1e34 --set output.fields_every=1");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("in 54347575413179 steps of 1.104e-19 s (fields/*.vtu: 54347575413179 "
+                       "snapshots"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "sensors.csv"));
+}
+
+// The closed form counts exactly what FieldWriter writes: every `every`
+// steps, inside the half-open window, before the end.
+TEST(ResourceLimits, SnapshotCountIsTheFieldWritersCount) {
+  const double dt = 1.2e-8;
+  for (std::size_t steps : {1u, 7u, 499u, 500u, 501u})
+    for (std::size_t every : {1u, 3u, 50u, 600u})
+      for (const std::array<double, 2> window : {std::array<double, 2>{0.0, 6e-6},
+                                                 {1e-6, 4e-6},
+                                                 {1.2e-7, 1.2e-7 * 251},
+                                                 {5.9e-6, 6e-6}}) {
+        std::size_t written = 0;
+        for (std::size_t n = 0; n < steps; ++n) {
+          const double t = double(n) * dt;
+          written += n % every == 0 && t >= window[0] && t < window[1];
+        }
+        EXPECT_EQ(fdem::snapshot_count(steps, every, dt, window), written)
+            << steps << " steps, every " << every << ", [" << window[0] << ", " << window[1] << ")";
+      }
+}
+
+// A crack holds at most 8 monitor pairs per face edge along its uniform
+// part (between two nodes a_i and s_i only interpolate); past that the
+// monitor refuses before it opens its file.
+TEST(ResourceLimits, MonitorPairsAreBoundedByTheCracksEdges) {
+  const fdem::Case c = fdem::read_case(kCracked, {}, nullptr);
+  const fdem::Simulation sim(c, fdem::build_mesh(c));
+  const fdem::CrackFaces& crack = sim.mesh().cracks.at(0);
+  int edges = 0;
+  for (std::size_t k = 0; k + 1 < crack.position.size(); ++k)
+    edges += crack.position[k + 1] > crack.uniform_begin && crack.position[k] < crack.uniform_end;
+  ASSERT_GT(edges, 2);
+  const fs::path dir = fdem::test::scratch_dir("fdem_limits_pairs");
+  fs::create_directories(dir);
+  const std::string csv = (dir / "crack_mid.csv").string();
+  EXPECT_EQ(fdem::CrackMonitor(sim, crack, 8 * edges, 10, csv).pair_count(),
+            std::size_t(8 * edges));
+  fs::remove(csv);
+  fdem::test::expect_input_error([&] { fdem::CrackMonitor(sim, crack, 8 * edges + 1, 10, csv); },
+                                 "monitors.crack_pairs: " + std::to_string(8 * edges + 1) +
+                                     " pairs on crack 'mid' are more than " +
+                                     std::to_string(8 * edges) + ", 8 for each of the " +
+                                     std::to_string(edges) + " face edges");
+  EXPECT_FALSE(fs::exists(csv));
 }
 
 TEST(ResourceLimits, SummaryReportsThePeakMemory) {

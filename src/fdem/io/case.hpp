@@ -30,18 +30,24 @@ struct GeometrySpec {
   std::vector<CrackSpec> cracks;  ///< plate cracks (an imported mesh names its own)
 };
 
+/// The most target points per contact edge: they sample the penetration at
+/// the midpoints of n_t sub-segments (the paper uses 3); past a few dozen
+/// the sampling resolves nothing more, while the time and the friction
+/// history grow with n_t.
+inline constexpr int kMaxPointsPerEdge = 64;
+
 /// `[contact]`: penalty contact with Coulomb friction (SPEC 1.5).
 struct ContactSpec {
   double penalty = 500e9;     ///< E_p [Pa], > 0
   double friction = 1.0;      ///< mu [-], >= 0
-  int points_per_edge = 3;    ///< n_t target points per boundary edge, >= 1
+  int points_per_edge = 3;    ///< n_t target points per boundary edge, 1..kMaxPointsPerEdge
   std::string surfaces = "cracks";  ///< "cracks" (crack faces) or "all" (every boundary)
   double skin = 0.0;          ///< Verlet buffer [m]; 0 = 0.1 of the smallest element size
 };
 
 /// `[monitors]`: crack monitor pairs (SPEC 1.6).
 struct MonitorSpec {
-  int crack_pairs = 15;  ///< pairs per crack, >= 1
+  int crack_pairs = 15;  ///< pairs per crack, >= 1, at most 8 per face edge of its uniform part
   int every = 50;        ///< steps between rows of crack_<name>.csv, >= 1
 };
 

@@ -305,6 +305,11 @@ void check(const Case& c, const Checker& k) {
   k.positive("contact.penalty", c.contact.penalty);
   k.non_negative("contact.friction", c.contact.friction);
   k.at_least("contact.points_per_edge", c.contact.points_per_edge, 1);
+  k.require(c.contact.points_per_edge <= kMaxPointsPerEdge, "contact.points_per_edge",
+            "must be <= " + std::to_string(kMaxPointsPerEdge) + ", got " +
+                std::to_string(c.contact.points_per_edge) +
+                " (the points sample the penetration along each contact edge; more than a few "
+                "dozen resolve nothing more and cost time and memory)");
   k.one_of("contact.surfaces", c.contact.surfaces, {"cracks", "all"});
   k.non_negative("contact.skin", c.contact.skin);
 

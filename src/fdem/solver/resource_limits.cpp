@@ -43,6 +43,24 @@ void refuse_elements(const Case& c, double elements, const std::string& how) {
 
 }  // namespace
 
+// As n dt only grows with k, the snapshots are the k of one range [first k
+// with n dt >= t0, first k with n >= steps or n dt >= t1), each end found
+// from its quotient and settled by FieldWriter's own comparisons.
+std::size_t snapshot_count(std::size_t steps, std::size_t every, double dt,
+                           const std::array<double, 2>& window) {
+  const auto time = [&](std::size_t k) { return double(k * every) * dt; };
+  const std::size_t end = (steps + every - 1) / every;  // the first k with k every >= steps
+  const auto first_at = [&](double t) {                 // the first k <= end with time(k) >= t
+    const double guess = std::ceil(t / (double(every) * dt));
+    std::size_t k = guess < double(end) ? std::size_t(std::max(guess, 0.0)) : end;
+    while (k > 0 && time(k - 1) >= t) --k;
+    while (k < end && time(k) < t) ++k;
+    return k;
+  };
+  const std::size_t first = first_at(window[0]), last = first_at(window[1]);
+  return last > first ? last - first : 0;
+}
+
 void check_planned_mesh(const Case& c) {
   if (!c.geometry.mesh.empty()) return;
   const GeometrySpec& g = c.geometry;
@@ -65,12 +83,8 @@ OutputEstimate estimate_output(const Simulation& sim) {
   const std::size_t steps = sim.total_steps();
   OutputEstimate e;
   if (c.output.fields_every > 0) {
-    // The steps n = k fields_every with t0 <= n dt < t1 (FieldWriter).
-    const std::size_t every = std::size_t(c.output.fields_every);
-    for (std::size_t n = 0; n < steps; n += every) {
-      const double t = double(n) * sim.dt();
-      if (t >= c.output.fields_window[0] && t < c.output.fields_window[1]) ++e.snapshots;
-    }
+    e.snapshots =
+        snapshot_count(steps, std::size_t(c.output.fields_every), sim.dt(), c.output.fields_window);
     // Per node: position, displacement and velocity (2 numbers each, a
     // padding 0 and a newline) and with contact the contact force and
     // in_contact, zero away from the crack faces (a few bytes). Per
@@ -83,10 +97,14 @@ OutputEstimate estimate_output(const Simulation& sim) {
   int sensor_every = 0;
   for (const SensorSpec& s : c.sensors)
     sensor_every = sensor_every ? std::min(sensor_every, s.every) : s.every;
-  if (sensor_every) e.csv += rows(steps, sensor_every) * kNumber * double(1 + 4 * c.sensors.size());
-  e.csv += rows(steps, c.output.energy_every) * kNumber * 7;
-  e.csv += double(sim.mesh().cracks.size()) * rows(steps, c.monitors.every) * kNumber *
-           double(2 * c.monitors.crack_pairs + 3);
+  if (sensor_every)
+    e.sensors = rows(steps, sensor_every) * kNumber * double(1 + 4 * c.sensors.size());
+  e.energy = rows(steps, c.output.energy_every) * kNumber * 7;
+  const double cracks = double(sim.mesh().cracks.size());
+  e.cracks = cracks * rows(steps, c.monitors.every) * kNumber * (2.0 * c.monitors.crack_pairs + 3);
+  if (c.analysis.fundamental)
+    e.harmonics = kNumber * c.analysis.harmonics *
+                  (2.0 * double(c.sensors.size()) + 2.0 * c.monitors.crack_pairs * cracks);
   return e;
 }
 
@@ -96,13 +114,29 @@ void check_output_size(const Simulation& sim) {
   if (e.total() <= limit) return;
   std::ostringstream msg;
   msg.precision(4);
-  msg << "the run would write about " << bytes_text(e.total()) << " (";
+  msg << "the run would write about " << bytes_text(e.total()) << " in " << sim.total_steps()
+      << " steps of " << sim.dt() << " s (";
   if (e.snapshots > 0)
     msg << "fields/*.vtu: " << e.snapshots << " snapshots of about " << bytes_text(e.snapshot)
         << ", ";
-  msg << "CSV files: " << bytes_text(e.csv) << "), above limits.max_output_bytes = " << limit
-      << "; raise limits.max_output_bytes";
-  if (e.snapshots > 0) msg << ", or write fewer snapshots with a larger output.fields_every";
+  msg << "sensors.csv: " << bytes_text(e.sensors) << ", energy.csv: " << bytes_text(e.energy);
+  if (e.cracks > 0) msg << ", crack_*.csv: " << bytes_text(e.cracks);
+  if (e.harmonics > 0) msg << ", harmonics in summary.json: " << bytes_text(e.harmonics);
+  msg << "), above limits.max_output_bytes = " << limit << "; raise limits.max_output_bytes, or ";
+  const Case& c = sim.config();
+  const double largest =
+      std::max({double(e.snapshots) * e.snapshot, e.sensors, e.energy, e.cracks, e.harmonics});
+  if (largest == e.harmonics)
+    msg << "ask for fewer than analysis.harmonics = " << c.analysis.harmonics;
+  else if (largest == e.cracks)
+    msg << "monitor fewer than monitors.crack_pairs = " << c.monitors.crack_pairs
+        << " pairs per crack, or less often with a larger monitors.every";
+  else if (largest == e.sensors)
+    msg << "sample the sensors less often with a larger sensors.<i>.every";
+  else if (largest == e.energy)
+    msg << "write energy.csv less often with a larger output.energy_every";
+  else
+    msg << "write fewer snapshots with a larger output.fields_every";
   throw InputError(msg.str());
 }
 

@@ -2,6 +2,7 @@
 /// \file Resource guards (`[limits]`): a mesh or an output too large stops
 /// the run before it starts, with the size and the key that raises the
 /// limit.
+#include <array>
 #include <cstddef>
 
 #include "fdem/io/case.hpp"
@@ -26,16 +27,30 @@ void check_mesh_size(const Case& c, const Mesh& mesh);
 struct OutputEstimate {
   std::size_t snapshots = 0;  ///< fields/*.vtu files
   double snapshot = 0;        ///< bytes of one .vtu file
-  double csv = 0;             ///< bytes of sensors.csv, energy.csv and crack_*.csv
+  double sensors = 0;         ///< bytes of sensors.csv
+  double energy = 0;          ///< bytes of energy.csv
+  double cracks = 0;          ///< bytes of all crack_*.csv
+  /// Bytes of the harmonics in summary.json: per sensor A_1..A_n and their
+  /// ratios, per crack n for the aperture and n for the slip of each pair.
+  double harmonics = 0;
+  /// The CSV files [bytes].
+  double csv() const { return sensors + energy + cracks; }
   /// All of it [bytes].
-  double total() const { return double(snapshots) * snapshot + csv; }
+  double total() const { return double(snapshots) * snapshot + csv() + harmonics; }
 };
+
+/// The snapshots FieldWriter writes in a run of `steps` steps of dt [s]:
+/// the steps n = k every (every >= 1) with n < steps and
+/// window[0] <= n dt < window[1]. Costs the same for any step count.
+std::size_t snapshot_count(std::size_t steps, std::size_t every, double dt,
+                           const std::array<double, 2>& window);
 
 /// The estimate for `sim`, run to its end with its case's outputs.
 OutputEstimate estimate_output(const Simulation& sim);
 
 /// Throws InputError when estimate_output(sim) exceeds
-/// limits.max_output_bytes.
+/// limits.max_output_bytes, giving each part and the key that shrinks the
+/// largest.
 void check_output_size(const Simulation& sim);
 
 }  // namespace fdem
