@@ -3,16 +3,21 @@
 /// (SPEC 3.2). Field names are the case-file keys; docs/case-file.md lists
 /// each with its unit and default.
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace fdem {
 
+/// The bytes a crack's longest file adds to its name: the report's
+/// crack_<name>_harmonics.png (crack_<name>.csv adds 10).
+inline constexpr std::size_t kCrackFileAffix = 20;
+
 /// `[[geometry.cracks]]`: a straight crack segment embedded in the plate
 /// mesh and split (SPEC 1.6).
 struct CrackSpec {
-  std::string name = "crack";                 ///< [A-Za-z0-9_-]+, unique
+  std::string name = "crack";  ///< [A-Za-z0-9_-]+, unique, at most 255 - kCrackFileAffix bytes
   std::array<double, 2> center = {12.5e-3, 25e-3};  ///< reference centre [m]
   double length = 16.6667e-3;                 ///< [m], > 0
   double angle = 0.0;                         ///< degrees, counter-clockwise from +x

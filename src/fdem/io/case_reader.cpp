@@ -262,9 +262,7 @@ void check_excitation(const ExcitationSpec& e, const std::string& p, const Check
 }
 
 void check_crack(const CrackSpec& crack, const std::string& p, const Checker& k) {
-  // The longest file it names, the report's crack_<name>_harmonics.png,
-  // has 20 bytes more than the name.
-  k.name(p + "name", crack.name, NameChars::word, 20,
+  k.name(p + "name", crack.name, NameChars::word, kCrackFileAffix,
          "it names crack_<name>.csv, the report's crack_<name>_harmonics.png and the "
          "boundaries crack:<name>:lower and crack:<name>:upper");
   k.positive(p + "length", crack.length);
