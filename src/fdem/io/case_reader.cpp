@@ -1,6 +1,7 @@
 /// \file read_case and parse_case (case.hpp): the case-file schema, as the
 /// sequence of TomlReader reads, and the checks of its values.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -266,6 +267,10 @@ void check_crack(const CrackSpec& crack, const std::string& p, const Checker& k)
          "it names crack_<name>.csv, the report's crack_<name>_harmonics.png and the "
          "boundaries crack:<name>:lower and crack:<name>:upper");
   k.positive(p + "length", crack.length);
+  // Beyond a turn the angle only loses digits (and past 5.7e307 degrees,
+  // angle * pi overflows to a crack of NaN ends).
+  k.require(std::abs(crack.angle) <= 360, p + "angle",
+            "must be within [-360, 360] degrees, got " + format_toml_number(crack.angle));
   k.non_negative(p + "aperture", crack.aperture);
   k.non_negative(p + "tip_taper", crack.tip_taper);
 }
