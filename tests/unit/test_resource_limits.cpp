@@ -158,7 +158,7 @@ TEST(ResourceLimits, SnapshotCountIsTheFieldWritersCount) {
       }
 }
 
-// A crack holds at most 8 monitor pairs per face edge along its uniform
+// A crack holds at most 16 monitor pairs per face edge along its uniform
 // part (between two nodes a_i and s_i only interpolate); past that the
 // monitor refuses before it opens its file.
 TEST(ResourceLimits, MonitorPairsAreBoundedByTheCracksEdges) {
@@ -172,13 +172,13 @@ TEST(ResourceLimits, MonitorPairsAreBoundedByTheCracksEdges) {
   const fs::path dir = fdem::test::scratch_dir("fdem_limits_pairs");
   fs::create_directories(dir);
   const std::string csv = (dir / "crack_mid.csv").string();
-  EXPECT_EQ(fdem::CrackMonitor(sim, crack, 8 * edges, 10, csv).pair_count(),
-            std::size_t(8 * edges));
+  EXPECT_EQ(fdem::CrackMonitor(sim, crack, 16 * edges, 10, csv).pair_count(),
+            std::size_t(16 * edges));
   fs::remove(csv);
-  fdem::test::expect_input_error([&] { fdem::CrackMonitor(sim, crack, 8 * edges + 1, 10, csv); },
-                                 "monitors.crack_pairs: " + std::to_string(8 * edges + 1) +
+  fdem::test::expect_input_error([&] { fdem::CrackMonitor(sim, crack, 16 * edges + 1, 10, csv); },
+                                 "monitors.crack_pairs: " + std::to_string(16 * edges + 1) +
                                      " pairs on crack 'mid' are more than " +
-                                     std::to_string(8 * edges) + ", 8 for each of the " +
+                                     std::to_string(16 * edges) + ", 16 for each of the " +
                                      std::to_string(edges) + " face edges");
   EXPECT_FALSE(fs::exists(csv));
 }

@@ -52,7 +52,7 @@ struct ContactSpec {
 
 /// `[monitors]`: crack monitor pairs (SPEC 1.6).
 struct MonitorSpec {
-  int crack_pairs = 15;  ///< pairs per crack, >= 1, at most 8 per face edge of its uniform part
+  int crack_pairs = 15;  ///< pairs per crack, >= 1, at most 16 per face edge of its uniform part
   int every = 50;        ///< steps between rows of crack_<name>.csv, >= 1
 };
 

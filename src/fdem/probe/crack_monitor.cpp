@@ -25,9 +25,9 @@ std::pair<FacePoint, FacePoint> face_points(const CrackFaces& c, double s) {
 }
 
 /// The most monitor pairs per face edge: a_i and s_i are linear between two
-/// nodes, so more pairs between them only interpolate; 8 keeps the default
-/// 15 on a crack of two edges.
-constexpr std::size_t kPairsPerEdge = 8;
+/// nodes, so more pairs between them only interpolate; 16 keeps the default
+/// 15 on any crack, even one whose uniform part reaches into a single edge.
+constexpr std::size_t kPairsPerEdge = 16;
 
 /// `pairs`, once checked against `crack` before anything is sized by them:
 /// throws InputError when the crack has no uniform part to monitor, or

@@ -30,7 +30,7 @@ class CrackMonitor : public StepObserver {
  public:
   /// `open` = CsvOpen::resume keeps the CSV file for load(). Throws
   /// InputError, before the file is opened, when the crack has no uniform
-  /// part or `pairs` exceeds 8 per face edge along it.
+  /// part or `pairs` exceeds 16 per face edge along it.
   CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
                const std::string& path, CsvOpen open = CsvOpen::create);
   void observe(const Simulation& sim) override;
