@@ -29,28 +29,6 @@ std::pair<FacePoint, FacePoint> face_points(const CrackFaces& c, double s) {
 /// 15 on any crack, even one whose uniform part reaches into a single edge.
 constexpr std::size_t kPairsPerEdge = 16;
 
-/// `pairs`, once checked against `crack` before anything is sized by them:
-/// throws InputError when the crack has no uniform part to monitor, or
-/// when `pairs` exceeds kPairsPerEdge times its face edges that reach
-/// into the uniform part (naming monitors.crack_pairs).
-int checked_pairs(const CrackFaces& crack, int pairs) {
-  if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
-    throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
-  const auto& pos = crack.position;
-  std::size_t edges = 0;
-  for (std::size_t k = 0; k + 1 < pos.size(); ++k)
-    edges += pos[k + 1] > crack.uniform_begin && pos[k] < crack.uniform_end;
-  const std::size_t most = kPairsPerEdge * edges;
-  if (std::size_t(pairs) > most)
-    throw InputError("monitors.crack_pairs: " + std::to_string(pairs) + " pairs on crack '" +
-                     crack.name + "' are more than " + std::to_string(most) + ", " +
-                     std::to_string(kPairsPerEdge) + " for each of the " + std::to_string(edges) +
-                     " face edges along its uniform-aperture part (between two nodes the "
-                     "aperture and the slip are linear: more pairs only interpolate them); "
-                     "lower monitors.crack_pairs or use a finer mesh");
-  return pairs;
-}
-
 std::vector<std::string> columns(int pairs) {
   std::vector<std::string> c{"t"};
   char name[16];
@@ -77,13 +55,31 @@ double difference(const FacePoint& up, const FacePoint& low, const double* w,
 
 }  // namespace
 
+int checked_crack_pairs(const CrackFaces& crack, int pairs) {
+  if (crack.pairs.size() < 2 || !(crack.uniform_end > crack.uniform_begin))
+    throw InputError("monitors: crack '" + crack.name + "' has no uniform part to monitor");
+  const auto& pos = crack.position;
+  std::size_t edges = 0;
+  for (std::size_t k = 0; k + 1 < pos.size(); ++k)
+    edges += pos[k + 1] > crack.uniform_begin && pos[k] < crack.uniform_end;
+  const std::size_t most = kPairsPerEdge * edges;
+  if (std::size_t(pairs) > most)
+    throw InputError("monitors.crack_pairs: " + std::to_string(pairs) + " pairs on crack '" +
+                     crack.name + "' are more than " + std::to_string(most) + ", " +
+                     std::to_string(kPairsPerEdge) + " for each of the " + std::to_string(edges) +
+                     " face edges along its uniform-aperture part (between two nodes the "
+                     "aperture and the slip are linear: more pairs only interpolate them); "
+                     "lower monitors.crack_pairs or use a finer mesh");
+  return pairs;
+}
+
 CrackMonitor::CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
                            const std::string& path, CsvOpen open)
     : name_(crack.name),
       normal_(crack.normal),
       tangent_(crack.tangent),
       every_(every),
-      csv_(path, columns(checked_pairs(crack, pairs)), open),
+      csv_(path, columns(checked_crack_pairs(crack, pairs)), open),
       window_(sim.config().analysis.window, every * sim.dt(), 2 * std::size_t(pairs)) {
   const Mesh& m = sim.mesh();
   std::vector<double> x(2 * m.node_count());

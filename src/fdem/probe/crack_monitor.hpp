@@ -17,6 +17,14 @@ struct FacePoint {
   std::array<double, 2> weights{};
 };
 
+/// `pairs` monitor pairs for `crack`, once checked before anything is sized
+/// by them (CrackMonitor calls it first; a run may call it before it writes
+/// anything). Throws InputError when the crack has no uniform part to
+/// monitor, or when `pairs` exceeds 16 per face edge that reaches into the
+/// uniform part (naming monitors.crack_pairs): between two nodes the
+/// aperture and slip are linear, so more pairs only interpolate.
+int checked_crack_pairs(const CrackFaces& crack, int pairs);
+
 /// One crack's monitor. N pairs sit at the centres of N equal intervals of
 /// the uniform-aperture part [uniform_begin, uniform_end]; each pair has a
 /// point on each face at the same reference position along the crack.
@@ -29,8 +37,8 @@ struct FacePoint {
 class CrackMonitor : public StepObserver {
  public:
   /// `open` = CsvOpen::resume keeps the CSV file for load(). Throws
-  /// InputError, before the file is opened, when the crack has no uniform
-  /// part or `pairs` exceeds 16 per face edge along it.
+  /// InputError, before the file is opened, for pairs that
+  /// checked_crack_pairs refuses.
   CrackMonitor(const Simulation& sim, const CrackFaces& crack, int pairs, int every,
                const std::string& path, CsvOpen open = CsvOpen::create);
   void observe(const Simulation& sim) override;
