@@ -387,6 +387,10 @@ INSTANTIATE_TEST_SUITE_P(
                    "geometry.cracks.0.center: expected an array of 2 numbers"},
         BadSnippet{"crack_angle", "[[geometry.cracks]]\nangle = \"flat\"\n",
                    "geometry.cracks.0.angle: expected a finite number"},
+        BadSnippet{"crack_angle_huge", "[[geometry.cracks]]\nangle = 1e308\n",
+                   "geometry.cracks.0.angle: must be within [-360, 360] degrees, got 1e+308"},
+        BadSnippet{"crack_angle_turn", "[[geometry.cracks]]\nangle = -360.5\n",
+                   "geometry.cracks.0.angle: must be within [-360, 360] degrees"},
         BadSnippet{"crack_enabled", "[[geometry.cracks]]\nenabled = 0\n",
                    "geometry.cracks.0.enabled: expected a boolean"},
         BadSnippet{"crack_name", "[[geometry.cracks]]\nname = \"a:b\"\n",
@@ -401,6 +405,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"friction", "[contact]\nfriction = -0.1\n", "contact.friction: must be >= 0"},
         BadSnippet{"points_per_edge", "[contact]\npoints_per_edge = 0\n",
                    "contact.points_per_edge: must be >= 1, got 0"},
+        BadSnippet{"points_per_edge_65", "[contact]\npoints_per_edge = 65\n",
+                   "contact.points_per_edge: must be <= 64, got 65"},
+        BadSnippet{"points_per_edge_huge", "[contact]\npoints_per_edge = 2147483647\n",
+                   "contact.points_per_edge: must be <= 64, got 2147483647"},
         BadSnippet{"surfaces", "[contact]\nsurfaces = \"faces\"\n",
                    "contact.surfaces: unknown value \"faces\" (valid: \"cracks\", \"all\")"},
         BadSnippet{"skin", "[contact]\nskin = -1e-6\n", "contact.skin: must be >= 0"},
@@ -436,6 +444,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"sensor_name_long", "[[sensors]]\nname = \"" + std::string(256, 's') + "\"\n",
                    "sensors.0.name: is 256 bytes long, more than 255"}),
     [](const ::testing::TestParamInfo<BadSnippet>& info) { return info.param.label; });
+
+// 64 target points per edge are the most (kMaxPointsPerEdge).
+TEST(CaseReader, SixtyFourPointsPerEdgeAreTheMost) {
+  EXPECT_EQ(parse(minimal, {"contact.points_per_edge=64"}).contact.points_per_edge, 64);
+}
 
 // The longest names whose files can be made: out/<name>, and crack_<name>.csv
 // up to the report's crack_<name>_harmonics.png, 255 bytes.

@@ -3,16 +3,21 @@
 /// (SPEC 3.2). Field names are the case-file keys; docs/case-file.md lists
 /// each with its unit and default.
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace fdem {
 
+/// The bytes a crack's longest file adds to its name: the report's
+/// crack_<name>_harmonics.png (crack_<name>.csv adds 10).
+inline constexpr std::size_t kCrackFileAffix = 20;
+
 /// `[[geometry.cracks]]`: a straight crack segment embedded in the plate
 /// mesh and split (SPEC 1.6).
 struct CrackSpec {
-  std::string name = "crack";                 ///< [A-Za-z0-9_-]+, unique
+  std::string name = "crack";  ///< [A-Za-z0-9_-]+, unique, at most 255 - kCrackFileAffix bytes
   std::array<double, 2> center = {12.5e-3, 25e-3};  ///< reference centre [m]
   double length = 16.6667e-3;                 ///< [m], > 0
   double angle = 0.0;                         ///< degrees, counter-clockwise from +x
@@ -30,18 +35,24 @@ struct GeometrySpec {
   std::vector<CrackSpec> cracks;  ///< plate cracks (an imported mesh names its own)
 };
 
+/// The most target points per contact edge: they sample the penetration at
+/// the midpoints of n_t sub-segments (the paper uses 3); past a few dozen
+/// the sampling resolves nothing more, while the time and the friction
+/// history grow with n_t.
+inline constexpr int kMaxPointsPerEdge = 64;
+
 /// `[contact]`: penalty contact with Coulomb friction (SPEC 1.5).
 struct ContactSpec {
   double penalty = 500e9;     ///< E_p [Pa], > 0
   double friction = 1.0;      ///< mu [-], >= 0
-  int points_per_edge = 3;    ///< n_t target points per boundary edge, >= 1
+  int points_per_edge = 3;    ///< n_t target points per boundary edge, 1..kMaxPointsPerEdge
   std::string surfaces = "cracks";  ///< "cracks" (crack faces) or "all" (every boundary)
   double skin = 0.0;          ///< Verlet buffer [m]; 0 = 0.1 of the smallest element size
 };
 
 /// `[monitors]`: crack monitor pairs (SPEC 1.6).
 struct MonitorSpec {
-  int crack_pairs = 15;  ///< pairs per crack, >= 1
+  int crack_pairs = 15;  ///< pairs per crack, >= 1, at most 16 per face edge of its uniform part
   int every = 50;        ///< steps between rows of crack_<name>.csv, >= 1
 };
 

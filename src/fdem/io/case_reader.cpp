@@ -1,6 +1,7 @@
 /// \file read_case and parse_case (case.hpp): the case-file schema, as the
 /// sequence of TomlReader reads, and the checks of its values.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -262,12 +263,14 @@ void check_excitation(const ExcitationSpec& e, const std::string& p, const Check
 }
 
 void check_crack(const CrackSpec& crack, const std::string& p, const Checker& k) {
-  // The longest file it names, the report's crack_<name>_harmonics.png,
-  // has 20 bytes more than the name.
-  k.name(p + "name", crack.name, NameChars::word, 20,
+  k.name(p + "name", crack.name, NameChars::word, kCrackFileAffix,
          "it names crack_<name>.csv, the report's crack_<name>_harmonics.png and the "
          "boundaries crack:<name>:lower and crack:<name>:upper");
   k.positive(p + "length", crack.length);
+  // Beyond a turn the angle only loses digits (and past 5.7e307 degrees,
+  // angle * pi overflows to a crack of NaN ends).
+  k.require(std::abs(crack.angle) <= 360, p + "angle",
+            "must be within [-360, 360] degrees, got " + format_toml_number(crack.angle));
   k.non_negative(p + "aperture", crack.aperture);
   k.non_negative(p + "tip_taper", crack.tip_taper);
 }
@@ -305,6 +308,11 @@ void check(const Case& c, const Checker& k) {
   k.positive("contact.penalty", c.contact.penalty);
   k.non_negative("contact.friction", c.contact.friction);
   k.at_least("contact.points_per_edge", c.contact.points_per_edge, 1);
+  k.require(c.contact.points_per_edge <= kMaxPointsPerEdge, "contact.points_per_edge",
+            "must be <= " + std::to_string(kMaxPointsPerEdge) + ", got " +
+                std::to_string(c.contact.points_per_edge) +
+                " (the points sample the penetration along each contact edge; more than a few "
+                "dozen resolve nothing more and cost time and memory)");
   k.one_of("contact.surfaces", c.contact.surfaces, {"cracks", "all"});
   k.non_negative("contact.skin", c.contact.skin);
 
