@@ -419,6 +419,19 @@ TEST(Cracks, RejectsBadCracksNamingTheKey) {
       "geometry.cracks.1.name");
 }
 
+// A crack shorter than an element, without a taper to refuse it, is meshed
+// as one edge between two interior tips: nothing splits, and the error
+// names the crack (it once named contact, for an edge of two triangles).
+TEST(Cracks, RejectsACrackOfOneEdgeNamingIt) {
+  CrackSpec tiny = paper_crack(0);
+  tiny.length = 1e-5;
+  tiny.tip_taper = 0;
+  expect_input_error([&] { build_mesh(plate_case({tiny}, 1e-3)); },
+                     "geometry.cracks.0: the crack is a single element edge");
+  tiny.center = {0.0, 25e-3};  // surface-breaking: its outer end splits
+  EXPECT_EQ(build_mesh(plate_case({tiny}, 1e-3)).cracks.size(), 1u);
+}
+
 TEST(Cracks, RejectsAnApertureThatInvertsAnElement) {
   // Elements along the crack are about 1 mm tall: a 2 mm aperture pushes
   // each face through the next row of nodes.
@@ -501,6 +514,16 @@ TEST(ImportedCracks, RejectsCurvesThatAreNotOneStraightSegment) {
   branched.boundaries["crack:y"].nodes.push_back(12);
   expect_input_error([&] { import(branched, "branched"); },
                      "curve 'crack:y' is not one open chain of edges");
+  expect_input_error([] { import(grid_with_curve("z", {{1, 1}, {2, 1}}), "one_edge"); },
+                     "curve 'crack:z': the crack is a single element edge");
+  // The rule of a case's crack name: crack_<name>_harmonics.png fits 255 bytes.
+  const std::string long_name(236, 'k');
+  expect_input_error([&] { import(grid_with_curve(long_name, {{1, 1}, {2, 1}, {3, 1}}), "long"); },
+                     "': the crack name is 236 bytes long, more than 235");
+  EXPECT_EQ(import(grid_with_curve(long_name.substr(1), {{1, 1}, {2, 1}, {3, 1}}), "long")
+                .cracks.at(0)
+                .name.size(),
+            235u);
   // A crack curve on the outline is not between triangles.
   expect_input_error(
       [] {

@@ -81,6 +81,13 @@ void split_crack(Mesh& mesh, const CrackCut& cut, const std::string& key) {
   const auto interior_tip = [&](int32_t a) {
     return (a == chain.front() || a == chain.back()) && !on_outline[a];
   };
+  // Interior tips stay shared: a crack of one edge between two of them
+  // has no node to split, and its two faces would be one edge.
+  if (std::all_of(chain.begin(), chain.end(), interior_tip))
+    throw InputError(key + ": the crack is a single element edge, from " +
+                     point_of(mesh, chain.front()) + " to " + point_of(mesh, chain.back()) +
+                     ", between two interior tips, which stay shared: nothing splits; make it "
+                     "longer than one element or the mesh finer");
 
   // Duplicates of the crack nodes, given to what lies on the upper side.
   std::vector<int32_t> upper(mesh.node_count(), -1);

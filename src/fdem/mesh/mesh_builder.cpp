@@ -2,11 +2,10 @@
 /// opened, oriented and checked.
 #include "fdem/mesh/mesh_builder.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/file_name.hpp"
 #include "fdem/mesh/bodies.hpp"
 #include "fdem/mesh/crack_aperture.hpp"
 #include "fdem/mesh/crack_geometry.hpp"
@@ -53,12 +52,11 @@ Mesh imported_with_cracks(const std::string& file) {
     if (entry.first.rfind("crack:", 0) != 0) continue;
     const std::string name = entry.first.substr(6);
     if (name.find(':') != std::string::npos) continue;
-    const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
-      return std::isalnum(c) || c == '_' || c == '-';
-    });
-    if (!valid)
-      throw InputError(file + ": curve '" + entry.first +
-                       "': a crack name must be letters, digits, '_' and '-'");
+    // The rule of geometry.cracks.i.name (case_reader.cpp).
+    if (const std::string problem = name_problem(name, NameChars::word, kCrackFileAffix);
+        !problem.empty())
+      throw InputError(file + ": curve '" + entry.first + "': the crack name " + problem +
+                       " (it names crack_<name>.csv and the report's crack_<name>_harmonics.png)");
     cuts.push_back(cut_of_curve(mesh, name, file));
   }
   for (const CrackCut& cut : cuts)
