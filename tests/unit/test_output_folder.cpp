@@ -111,11 +111,8 @@ TEST(OutputFolder, ASweepHoldsItsFolderAndItsPointsAndAKilledOneLeavesNoStaleLoc
                          "\"output.checkpoint_every=0.02\", \"monitors.every=1\"]\n"
                       << "[grid]\n\"excitation.0.strain\" = [1e-5]\n";
   fdem::test::Spawned sweep("sweep " + file.string() + " -o " + dir.string());
-  ASSERT_TRUE(sweep.wait_for_file(dir / "sweep.csv"));
-  fs::path point;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory()) point = e.path();
-  ASSERT_FALSE(point.empty());
+  // The point's folder, as the sweep names it from its value's TOML text.
+  const fs::path point = dir / "p000_strain=1e-05";
   ASSERT_TRUE(sweep.wait_for_file(point / "checkpoint.bin")) << "the point ended too soon";
   expect_refused(fdem("run " + kCracked + " -o " + point.string() + " --quiet"), 2,
                  quoted(point));

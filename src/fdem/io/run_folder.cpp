@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <span>
 #include <cctype>
 #include <filesystem>
 #include <string_view>
@@ -43,14 +44,20 @@ OutputError link_error(const fs::path& p) {
                      "folder with -o");
 }
 
-/// Calls `visit` with each of fdem's entries in `dir`: the outputs, the
+/// Whether `name`, a file directly in a run folder, is one fdem report
+/// writes.
+bool is_report_output(const std::string& name) { return name == "index.html" || name == "index.html.tmp"; }
+
+/// Calls `visit` with each of fdem's entries in `dir` (those of `subfolders`
+/// and the files directly in it that `owns` names): the files, the
 /// subfolders, then the files of each subfolder that is a real folder.
 template <typename Visit>
-void for_each_output(const fs::path& dir, Visit visit) {
+void for_each_output(const fs::path& dir, bool (*owns)(const std::string&),
+                     std::span<const Subfolder> subfolders, Visit visit) {
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
-    if (is_run_output(e.path().filename().string())) visit(e.path());
-  for (const Subfolder& sub : kSubfolders) {
+    if (owns(e.path().filename().string())) visit(e.path());
+  for (const Subfolder& sub : subfolders) {
     const fs::path folder = dir / sub.name;
     const fs::file_status status = fs::symlink_status(folder, ec);
     if (!fs::exists(status)) continue;
@@ -76,8 +83,13 @@ bool is_run_output(const std::string& file) {
   });
 }
 
-void refuse_unsafe_outputs(const std::string& dir) {
-  for_each_output(dir, [](const fs::path& p) {
+namespace {
+
+/// Throws OutputError for the first of fdem's entries in `dir` (as
+/// for_each_output gives them) that is a link or not of its kind.
+void refuse_unsafe(const std::string& dir, bool (*owns)(const std::string&),
+                   std::span<const Subfolder> subfolders) {
+  for_each_output(dir, owns, subfolders, [](const fs::path& p) {
     std::error_code ec;
     const fs::file_status status = fs::symlink_status(p, ec);
     if (fs::is_symlink(status)) throw link_error(p);
@@ -91,6 +103,14 @@ void refuse_unsafe_outputs(const std::string& dir) {
   });
 }
 
+}  // namespace
+
+void refuse_unsafe_outputs(const std::string& dir) { refuse_unsafe(dir, is_run_output, kSubfolders); }
+
+void refuse_unsafe_report_outputs(const std::string& dir) {
+  refuse_unsafe(dir, is_report_output, std::span(kSubfolders).subspan(1));  // figures/
+}
+
 void remove_earlier_run(const std::string& dir) {
   // Only where fdem ran before: in a folder of other things (-o .), an
   // index.html or a summary.json is not fdem's to remove.
@@ -100,7 +120,7 @@ void remove_earlier_run(const std::string& dir) {
   };
   if (!holds("case.resolved.toml") && !holds("summary.json") && !holds("checkpoint.bin")) return;
   std::vector<fs::path> files;
-  for_each_output(dir, [&](const fs::path& p) {
+  for_each_output(dir, is_run_output, kSubfolders, [&](const fs::path& p) {
     if (fs::is_regular_file(fs::symlink_status(p))) files.push_back(p);
   });
   for (const fs::path& p : files) {

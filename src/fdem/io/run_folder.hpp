@@ -22,6 +22,11 @@ bool is_run_output(const std::string& name);
 /// `dir` passes.
 void refuse_unsafe_outputs(const std::string& dir);
 
+/// refuse_unsafe_outputs() for what fdem report writes: index.html, the
+/// folder figures/ and its figures/*.png (the files it reads are the run's,
+/// and a bad one is the report's to name).
+void refuse_unsafe_report_outputs(const std::string& dir);
+
 /// Before a fresh (not resumed) run into `dir`: removes the outputs of an
 /// earlier run there, so that none of them is taken for this run's
 /// (a crack_<name>.csv of a crack this case lacks, snapshots, an old

@@ -41,13 +41,13 @@ fs::path find_script() {
 std::vector<std::unique_ptr<FolderLock>> lock_report_folders(const fs::path& dir) {
   std::vector<std::unique_ptr<FolderLock>> locks;
   locks.push_back(std::make_unique<FolderLock>(dir.string()));
-  refuse_unsafe_outputs(dir.string());
+  refuse_unsafe_report_outputs(dir.string());
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_directory(ec) || e.is_symlink(ec) || !fs::exists(lock_file_path(e.path().string())))
       continue;
     locks.push_back(std::make_unique<FolderLock>(e.path().string()));
-    refuse_unsafe_outputs(e.path().string());
+    refuse_unsafe_report_outputs(e.path().string());
   }
   return locks;
 }

@@ -24,7 +24,7 @@ inline constexpr const char* report_python = "/usr/bin/python3";
 /// script cannot be found, or a run or a sweep is writing `output_dir` or
 /// a run folder directly in it (the report holds their locks, FolderLock,
 /// while it draws); OutputError when one of the report's outputs there is
-/// a symbolic link (refuse_unsafe_outputs).
+/// a symbolic link (refuse_unsafe_report_outputs).
 int write_report(const std::string& output_dir);
 
 }  // namespace fdem

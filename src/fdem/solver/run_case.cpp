@@ -348,6 +348,8 @@ std::string checkpoint_path(const std::string& output_dir) {
 }
 
 Case read_resume_case(const std::string& output_dir, std::string* resolved) {
+  // A run still writing the folder may not have its checkpoint yet: say so.
+  check_folder_unlocked(output_dir);
   const std::string toml = output_dir + "/case.resolved.toml";
   *resolved = InputFile(toml, toml + ": cannot read it (--resume needs the output folder of a run): ",
                         kMaxTomlBytes)

@@ -25,7 +25,8 @@ std::string checkpoint_path(const std::string& output_dir);
 /// case.resolved.toml (its text into `resolved`) and checks its checkpoint
 /// against it. Relative paths in the case (geometry.mesh) resolve against
 /// the original case file's folder, which the checkpoint records. Throws
-/// InputError naming the file that is missing, corrupt or of another case.
+/// InputError naming the file that is missing, corrupt or of another case,
+/// or naming the folder when another process is writing it.
 Case read_resume_case(const std::string& output_dir, std::string* resolved);
 
 /// Runs `c` and writes its output folder (SPEC 3.3). summary.json is
