@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -164,6 +165,13 @@ int run_command(int argc, char** argv) {
   } catch (const fdem::OutputError& e) {
     std::fprintf(stderr, "fdem: %s\n", e.what());
     return fdem::exit_io;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the file system refuses (File name too long), met outside a run.
+    std::fprintf(stderr, "fdem: %s\n", e.what());
+    return fdem::exit_io;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fdem: internal error (a bug in fdem): %s\n", e.what());
+    return fdem::exit_internal;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,6 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using fdem::test::fdem;
+using fdem::test::fdem_bounded;
 using fdem::test::read;
 using Json = nlohmann::json;
 
@@ -236,6 +238,53 @@ TEST(OutputFolder, OutputsAreNeverWrittenThroughASymbolicLinkOrOverAForeignEntry
   expect_refused(fdem("run " + kCracked + " -o " + odd.string() + " --quiet"), 4,
                  (odd / "fields").string());
   EXPECT_EQ(read(odd / "fields"), "a file\n");
+}
+
+TEST(OutputFolder, AHardLinkOrAFifoAtAnOutputNameNeverReachesItsTarget) {
+  const fs::path base = fdem::test::scratch_dir("fdem_hard_links");
+  fs::create_directories(base);
+  const fs::path victim = base / "victim.txt";
+  std::ofstream(victim) << "precious\n";
+  // A CSV file is created anew: the planted link goes, the victim stays.
+  const fs::path csv = base / "csv";
+  fs::create_directories(csv);
+  fs::create_hard_link(victim, csv / "sensors.csv");
+  ASSERT_EQ(fdem("run " + kCracked + " -o " + csv.string() + " --quiet").status, 0);
+  // The lock file is kept, so one that is not its own is refused.
+  const fs::path lock = base / "lock";
+  fs::create_directories(lock);
+  fs::create_hard_link(victim, lock / "fdem.lock");
+  expect_refused(fdem("run " + kCracked + " -o " + lock.string() + " --quiet"), 4,
+                 (lock / "fdem.lock").string());
+  // A figure of the report is replaced by rename.
+  ASSERT_EQ(fdem("report " + csv.string()).status, 0);
+  const fs::path figure = csv / "figures" / "spectrum.png";
+  ASSERT_TRUE(fs::remove(figure));
+  fs::create_hard_link(victim, figure);
+  ASSERT_EQ(fdem("report " + csv.string()).status, 0);
+  EXPECT_EQ(read(victim), "precious\n");
+  // A FIFO as the lock file is refused at once, not waited on.
+  const fs::path fifo = base / "fifo";
+  fs::create_directories(fifo);
+  ASSERT_EQ(::mkfifo((fifo / "fdem.lock").c_str(), 0600), 0);
+  expect_refused(fdem_bounded("run " + kCracked + " -o " + fifo.string() + " --quiet"), 4,
+                 (fifo / "fdem.lock").string());
+}
+
+TEST(OutputFolder, ASweepAndItsReportFollowNoLinkAtAPointFolder) {
+  const fs::path dir = fdem::test::scratch_dir("fdem_sweep_point_link");
+  const fs::path elsewhere = dir.string() + "_elsewhere";
+  fdem::test::ScratchFolders::instance().add(elsewhere);
+  fs::create_directories(dir);
+  fs::create_directories(elsewhere);
+  const fs::path file = dir.string() + ".toml";
+  std::ofstream(file) << "base = \"" << kPlate << "\"\n[grid]\n\"excitation.0.strain\" = [1e-6]\n";
+  fs::create_directory_symlink(elsewhere, dir / "p000_strain=1e-06");
+  expect_refused(fdem("sweep " + file.string() + " -o " + dir.string()), 4,
+                 (dir / "p000_strain=1e-06").string());
+  EXPECT_NE(read(dir / "sweep.csv").find("failed,4"), std::string::npos) << read(dir / "sweep.csv");
+  expect_refused(fdem("report " + dir.string()), 4, (dir / "p000_strain=1e-06").string());
+  EXPECT_TRUE(fs::is_empty(elsewhere));
 }
 
 TEST(OutputFolder, ClosedStandardStreamsNeverLandInOutputFiles) {

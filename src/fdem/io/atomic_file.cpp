@@ -14,7 +14,10 @@ namespace fdem {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // A new file, never one planted at the temporary name: a link there,
+  // hard or symbolic, is removed rather than written through.
+  ::unlink(tmp.c_str());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0)
     throw OutputError("cannot write '" + path + "': " + std::strerror(errno) + " (creating '" +
                       tmp + "')");

@@ -6,8 +6,9 @@ namespace fdem {
 
 /// Writes `content` to `path` through a temporary file in the same folder,
 /// fsync and rename: a reader sees the old file or the new one, never a
-/// mixture. A symbolic link at `path` is replaced, not followed (and one at
-/// the temporary file's path refused). Throws OutputError naming the file.
+/// mixture. A link at `path` or at the temporary file's path, symbolic or
+/// hard, is replaced, never written through. Throws OutputError naming the
+/// file.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 }  // namespace fdem

@@ -25,8 +25,11 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
 
 void CsvWriter::open(CsvOpen how) {
   const bool create = how == CsvOpen::create;
+  // A created file is a new one: a hard link planted at its name (to a
+  // file outside the folder) is removed, not truncated and written through.
+  if (create) ::unlink(path_.c_str());
   fd_ = ::open(path_.c_str(),
-               O_WRONLY | O_CLOEXEC | O_NOFOLLOW | (create ? O_CREAT | O_TRUNC : 0), 0644);
+               O_WRONLY | O_CLOEXEC | O_NOFOLLOW | (create ? O_CREAT | O_EXCL : 0), 0644);
   if (fd_ < 0 && !create && errno == ENOENT)
     throw InputError(path_ + ": missing; resuming needs the files the checkpoint was written with");
   if (fd_ < 0)
@@ -40,6 +43,10 @@ void CsvWriter::open(CsvOpen how) {
     return;
   }
   check_resumable();
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || st.st_nlink != 1)
+    throw OutputError("cannot reopen '" + path_ + "': it has " + std::to_string(st.st_nlink) +
+                      " hard links, and fdem appends to no file that lives elsewhere too");
   if (::ftruncate(fd_, off_t(bytes_)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0)
     throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
 }

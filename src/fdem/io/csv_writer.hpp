@@ -27,8 +27,8 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  /// Opens the file, never through a symbolic link at its path.
-  /// CsvOpen::create creates or truncates it and writes the header row;
+  /// Opens the file, never through a link at its path: CsvOpen::create
+  /// removes what is there and creates a new file with the header row;
   /// CsvOpen::resume, after load(), cuts the existing file back to the
   /// checkpoint's rows (check_resumable() first). Throws OutputError naming
   /// the file, or InputError when the file to resume is missing or short.

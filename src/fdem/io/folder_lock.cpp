@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -36,9 +37,23 @@ InputError held(const std::string& dir, int fd) {
 
 std::string lock_file_path(const std::string& dir) { return dir + "/fdem.lock"; }
 
+/// Throws OutputError unless `fd`, opened at `path`, is a regular file of
+/// one link: the pid written into it must not land in a file elsewhere.
+void expect_own_file(int fd, const std::string& path) {
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 1) return;
+  ::close(fd);
+  throw OutputError("the lock file '" + path +
+                    "' is not a regular file of its own (a FIFO, a device, or a hard link to "
+                    "a file elsewhere); remove it");
+}
+
 void check_folder_unlocked(const std::string& dir) {
-  const int fd = ::open(lock_file_path(dir).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  const std::string path = lock_file_path(dir);
+  // O_NONBLOCK: a FIFO planted there is not waited on.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return;  // no lock file: nobody has locked the folder
+  expect_own_file(fd, path);
   const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
   if (!free && errno == EWOULDBLOCK) {
     const InputError error = held(dir, fd);
@@ -50,12 +65,13 @@ void check_folder_unlocked(const std::string& dir) {
 
 FolderLock::FolderLock(const std::string& dir) {
   const std::string path = lock_file_path(dir);
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw OutputError("cannot create the lock file '" + path + "': " + std::strerror(errno) +
                       (errno == ELOOP ? " (it is a symbolic link; fdem follows none in its "
                                         "output folder)"
                                       : ""));
+  expect_own_file(fd_, path);
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int why = errno;
     if (why == EWOULDBLOCK) {

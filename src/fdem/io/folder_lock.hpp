@@ -12,10 +12,11 @@ namespace fdem {
 std::string lock_file_path(const std::string& dir);
 
 /// Throws InputError, naming `dir` and the holder's pid, when another
-/// process holds the lock of `dir`. Creates and writes nothing: a run
-/// calls it before it checks its case, so that a second writer is refused
-/// at once, and takes the lock itself (FolderLock) only once the case is
-/// known to run.
+/// process holds the lock of `dir`, OutputError when the lock file is not
+/// a regular file of its own (a FIFO, a hard link). Creates and writes
+/// nothing: a run calls it before it checks its case, so that a second
+/// writer is refused at once, and takes the lock itself (FolderLock) only
+/// once the case is known to run.
 void check_folder_unlocked(const std::string& dir);
 
 /// The exclusive lock of an output folder, held while the object lives.
@@ -24,7 +25,8 @@ class FolderLock {
   /// Locks `dir` (which must exist), creating its lock file if needed and
   /// writing this process's pid into it. Throws InputError naming `dir`
   /// and the holder's pid when another process holds it, OutputError when
-  /// the lock file cannot be created (or is a symbolic link).
+  /// the lock file cannot be created or is not a regular file of its own
+  /// (a symbolic or hard link, a FIFO).
   explicit FolderLock(const std::string& dir);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;

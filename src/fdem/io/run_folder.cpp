@@ -1,10 +1,14 @@
 #include "fdem/io/run_folder.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
-#include <span>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -123,6 +127,12 @@ void remove_earlier_run(const std::string& dir) {
   for_each_output(dir, is_run_output, kSubfolders, [&](const fs::path& p) {
     if (fs::is_regular_file(fs::symlink_status(p))) files.push_back(p);
   });
+  // All or nothing where the folders allow it: a folder whose files cannot
+  // be removed is found before the first one goes, not half-way.
+  for (const fs::path& p : files)
+    if (::access(p.parent_path().c_str(), W_OK | X_OK) != 0)
+      throw OutputError("cannot remove '" + p.string() + "' of the earlier run: " +
+                        std::strerror(errno) + " (on its folder); nothing was removed");
   for (const fs::path& p : files) {
     std::error_code ec;
     fs::remove(p, ec);

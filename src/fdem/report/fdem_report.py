@@ -37,6 +37,7 @@ file, and the line where there is one), or when numpy or matplotlib is missing;
 4 when a figure or index.html cannot be written; 1 for an error in this script.
 """
 import array
+import contextlib
 import csv
 import html
 import io
@@ -386,10 +387,33 @@ class Run:
         return spectra
 
     def save(self, fig, name):
-        os.makedirs(self.figures, exist_ok=True)
-        fig.savefig(os.path.join(self.figures, name), dpi=DPI)
-        plt.close(fig)
+        save_figure(fig, os.path.join(self.figures, name))
         return f"figures/{name}"
+
+
+@contextlib.contextmanager
+def replacing(path):
+    """A binary file to write that replaces `path` once whole: written to
+    path + ".tmp" (a link or a hard link planted there is removed, never
+    written through: O_EXCL | O_NOFOLLOW), then renamed over `path`, which
+    replaces a link there instead of following it (docs/output-folders.md)."""
+    tmp = path + ".tmp"
+    try:
+        os.unlink(tmp)
+    except FileNotFoundError:
+        pass
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC, 0o644)
+    with os.fdopen(fd, "wb") as f:
+        yield f
+    os.replace(tmp, path)
+
+
+def save_figure(fig, path):
+    """`fig` as a PNG at `path` (its folder made if missing), then closed."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with replacing(path) as f:
+        fig.savefig(f, dpi=DPI, format="png")
+    plt.close(fig)
 
 
 def shade_window(ax, run):
@@ -630,9 +654,7 @@ def sweep_fields_figure(folder, runs):
             ax.axis("off")
     fig.colorbar(image, ax=axes.ravel().tolist(), label="v_y [m/s]")
     fig.suptitle("velocity field v_y over the last cycle")
-    os.makedirs(os.path.join(folder, "figures"), exist_ok=True)
-    fig.savefig(os.path.join(folder, "figures", "fields.png"), dpi=DPI)
-    plt.close(fig)
+    save_figure(fig, os.path.join(folder, "figures", "fields.png"))
     return "<img src='figures/fields.png' alt='velocity snapshots'>\n"
 
 
@@ -683,9 +705,8 @@ def write_html(folder, title, body, skipped):
             ".skipped{background:#fff4d6;border:1px solid #e0b84c;padding:0.3em 1em}"
             f"</style></head><body>\n<h1>{html.escape(title)}</h1>\n{body}</body></html>\n")
     # A folder name that is not UTF-8 is written escaped, not refused.
-    with open(os.path.join(folder, "index.html"), "w", encoding="utf-8",
-              errors="backslashreplace") as f:
-        f.write(page)
+    with replacing(os.path.join(folder, "index.html")) as f:
+        f.write(page.encode("utf-8", errors="backslashreplace"))
 
 
 def table_html(header, rows):
@@ -775,9 +796,7 @@ def sweep_report(folder):
         ax.set_title(f"{os.path.basename(os.path.abspath(folder))}: spectra of every point", pad=14)
         ax.legend(fontsize=7)
         fig.tight_layout()
-        os.makedirs(os.path.join(folder, "figures"), exist_ok=True)
-        fig.savefig(os.path.join(folder, "figures", "spectra.png"), dpi=DPI)
-        plt.close(fig)
+        save_figure(fig, os.path.join(folder, "figures", "spectra.png"))
         body += "<img src='figures/spectra.png' alt='spectra'>\n"
     body += sweep_fields_figure(folder, runs)
     body += "<h2>sweep.csv</h2>\n" + table_html(header, cells)
@@ -834,7 +853,8 @@ if __name__ == "__main__":
     except BadFile as bad:
         fail(bad)
     except OSError as e:  # reading errors are BadFile: this is a figure or index.html
-        print(f"fdem report: cannot write {e.filename}: {e.strerror}", file=sys.stderr)
+        where = e.filename if e.filename is not None else "standard output"
+        print(f"fdem report: cannot write {where}: {e.strerror}", file=sys.stderr)
         sys.exit(4)
     except Exception as e:
         message = f"{type(e).__name__}: {e}".replace("\n", " ")

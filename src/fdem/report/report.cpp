@@ -44,8 +44,11 @@ std::vector<std::unique_ptr<FolderLock>> lock_report_folders(const fs::path& dir
   refuse_unsafe_report_outputs(dir.string());
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_directory(ec) || e.is_symlink(ec) || !fs::exists(lock_file_path(e.path().string())))
-      continue;
+    if (e.is_symlink(ec) && e.is_directory(ec))
+      throw OutputError("'" + e.path().string() +
+                        "' is a symbolic link to a folder: the report writes into the run "
+                        "folders of a sweep and follows no link there; remove it");
+    if (!e.is_directory(ec) || !fs::exists(lock_file_path(e.path().string()), ec)) continue;
     locks.push_back(std::make_unique<FolderLock>(e.path().string()));
     refuse_unsafe_report_outputs(e.path().string());
   }
@@ -67,7 +70,8 @@ std::vector<std::string> report_environment() {
 }  // namespace
 
 int write_report(const std::string& output_dir) {
-  if (!fs::is_directory(output_dir))
+  std::error_code ec;
+  if (!fs::is_directory(output_dir, ec))
     throw InputError("'" + output_dir + "' is not a folder: give a run or a sweep output folder");
   if (access(report_python, X_OK) != 0)
     throw InputError(std::string(report_python) +

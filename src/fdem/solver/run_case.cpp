@@ -386,11 +386,11 @@ int run_case(const Case& c, const RunOptions& o) {
                    signal == SIGINT ? "SIGINT" : "SIGTERM", o.output_dir.c_str());
       return exit_interrupted;
     }
+    refuse_unsafe_outputs(o.output_dir);  // a refusal too leaves the folder as it was
     std::error_code ec;
     std::filesystem::create_directories(o.output_dir, ec);
     if (ec) throw OutputError("cannot create output folder '" + o.output_dir + "': " + ec.message());
     lock.emplace(o.output_dir);
-    refuse_unsafe_outputs(o.output_dir);
     if (!o.resume) {
       remove_earlier_run(o.output_dir);
       write_file_atomic(o.output_dir + "/case.resolved.toml", o.resolved_toml);

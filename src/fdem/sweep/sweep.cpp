@@ -50,6 +50,31 @@ bool resumable(const fs::path& dir, const std::string& resolved) {
          read_text(dir / "case.resolved.toml") == resolved;
 }
 
+/// Throws OutputError when `path`, which fdem names and writes, is a link
+/// or an entry of another type than `type` (a missing one passes): a
+/// planted link would send the sweep's writes outside its folder.
+void refuse_planted(const fs::path& path, fs::file_type type) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(path, ec);
+  if (!fs::exists(status) || status.type() == type) return;
+  throw OutputError("'" + path.string() + "' is " +
+                    (fs::is_symlink(status) ? "a symbolic link" : "not what fdem writes there") +
+                    ": a sweep writes its table and its points' folders in its own folder and "
+                    "follows no link there; remove it, or give another folder with -o");
+}
+
+/// exit_io, with the message on stderr, when the point's folder `dir` is a
+/// planted link (refuse_planted); exit_ok when it may run.
+int refused_point(const fs::path& dir) {
+  try {
+    refuse_planted(dir, fs::file_type::directory);
+    return exit_ok;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "fdem: %s\n", e.what());
+    return exit_io;
+  }
+}
+
 }  // namespace
 
 int run_sweep(const Sweep& sweep, const std::string& output_dir) {
@@ -70,6 +95,7 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
   if (ec) throw OutputError("cannot create output folder '" + output_dir + "': " + ec.message());
   const FolderLock lock(output_dir);  // one sweep a folder; each point's run locks its own
   const std::string table_path = output_dir + "/sweep.csv";
+  refuse_planted(table_path, fs::file_type::regular);
   SweepTable table(sweep);
   write_file_atomic(table_path, table.csv());
 
@@ -84,9 +110,12 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
     const fs::path dir = fs::path(output_dir) / sweep.points[i].id;
     const std::string tag = "fdem sweep: [" + std::to_string(i + 1) + "/" + std::to_string(n) +
                             "] " + sweep.points[i].id;
-    Json summary = read_summary(dir);
-    int status = exit_ok;
-    if (finished(dir, summary, resolved[i])) {
+    int status = refused_point(dir);
+    Json summary = status == exit_ok ? read_summary(dir) : Json();
+    if (status != exit_ok) {
+      std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);
+      ++failed;
+    } else if (finished(dir, summary, resolved[i])) {
       std::fprintf(stderr, "%s: complete, skipped\n", tag.c_str());
       ++skipped;
     } else {
