@@ -22,12 +22,11 @@ struct Result {
   std::string err;  ///< stderr
 };
 
-/// Runs `fdem <args>` (the binary under test, FDEM_EXE) and captures its exit
-/// status and stderr.
-inline Result fdem(const std::string& args) {
-  const std::string cmd = std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
+/// Runs the shell command `command` with stdout to /dev/null and captures its
+/// exit status and stderr.
+inline Result shell(const std::string& command) {
   Result r;
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE* p = popen((command + " 2>&1 >/dev/null").c_str(), "r");
   char buf[4096];
   while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
   const int w = pclose(p);
@@ -35,19 +34,18 @@ inline Result fdem(const std::string& args) {
   return r;
 }
 
+/// Runs `fdem <args>` (the binary under test, FDEM_EXE) and captures its exit
+/// status and stderr.
+inline Result fdem(const std::string& args) {
+  return shell(std::string(FDEM_EXE) + " " + args);
+}
+
 /// As fdem(), but held to 1 GiB of memory and killed after `timeout_s`
 /// (exit 137): for input that fdem must refuse at once, and that an older
 /// fdem read or meshed without bound.
 inline Result fdem_bounded(const std::string& args, int timeout_s = 20) {
-  const std::string cmd = "ulimit -v 1048576; exec timeout -s KILL " + std::to_string(timeout_s) +
-                          " " + std::string(FDEM_EXE) + " " + args + " 2>&1 >/dev/null";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.err.append(buf, n);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
+  return shell("ulimit -v 1048576; exec timeout -s KILL " + std::to_string(timeout_s) + " " +
+               std::string(FDEM_EXE) + " " + args);
 }
 
 /// The whole text of a file ("" if it cannot be read).

@@ -19,6 +19,7 @@
 
 #include "support/run_fdem.hpp"
 #include "support/same_outputs.hpp"
+#include "support/small_cases.hpp"
 #include "support/spawn_fdem.hpp"
 
 namespace {
@@ -29,17 +30,10 @@ using fdem::test::fdem_bounded;
 using fdem::test::read;
 using Json = nlohmann::json;
 
-const std::string kCracked = (fs::path(FDEM_TEST_DATA) / "small_cracked.toml").string();
-const std::string kPlate = (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string();
-
-/// The cracked plate for 0.5-5 s of wall time (see test_resume.cpp), with a
-/// snapshot at step 0 and a checkpoint every 0.02 s.
-const std::string kLong =
-    "--quiet --threads 1 --set time.duration=6e-4 --set output.fields_every=10000 "
-    "--set output.checkpoint_every=0.02 --set monitors.every=1";
-/// Its outputs: case.resolved.toml, sensors.csv, energy.csv, crack_mid.csv,
-/// spectrum.csv, fields.pvd and 5 snapshots.
-constexpr std::size_t kLongFiles = 11;
+using fdem::test::kCracked;
+using fdem::test::kLong;
+using fdem::test::kLongFiles;
+using fdem::test::kPlate;
 
 /// Every entry under `dir`, not following links: its content, "link to
 /// <target>" or "folder".

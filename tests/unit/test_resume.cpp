@@ -12,6 +12,7 @@
 
 #include "support/run_fdem.hpp"
 #include "support/same_outputs.hpp"
+#include "support/small_cases.hpp"
 #include "support/spawn_fdem.hpp"
 
 namespace {
@@ -21,18 +22,9 @@ using fdem::test::fdem;
 using fdem::test::read;
 using Json = nlohmann::json;
 
-const std::string kCracked = (fs::path(FDEM_TEST_DATA) / "small_cracked.toml").string();
-const std::string kPlate = (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string();
-
-/// The cracked plate for 0.5-5 s: 49,934 steps with clapping and rubbing
-/// faces (friction history), 5 VTU snapshots, and a checkpoint every 0.02 s
-/// of wall time, so the first one comes long before the end. A
-/// crack-monitor row every step fills the 64 KiB buffer of crack_mid.csv
-/// every 160 steps (1-5 ms), so a run killed between two
-/// checkpoints has rows on disk past the last one, which a resume must cut.
-const std::string kLong =
-    "--quiet --threads 1 --set time.duration=6e-4 --set output.fields_every=10000 "
-    "--set output.checkpoint_every=0.02 --set monitors.every=1";
+using fdem::test::kCracked;
+using fdem::test::kLong;
+using fdem::test::kPlate;
 
 /// The time in the last row of a CSV file [s].
 double last_time(const fs::path& csv) {
@@ -40,10 +32,6 @@ double last_time(const fs::path& csv) {
   const std::size_t start = text.rfind('\n', text.size() - 2) + 1;
   return std::stod(text.substr(start, text.find(',', start) - start));
 }
-
-/// case.resolved.toml, sensors.csv, energy.csv, crack_mid.csv,
-/// spectrum.csv, fields.pvd and 5 snapshots.
-constexpr std::size_t kOutputFiles = 11;
 
 /// The uninterrupted reference run.
 fs::path reference(const std::string& name) {
@@ -72,7 +60,7 @@ TEST(Resume, AfterSigtermTheResumedRunIsBitIdentical) {
   const Json resumed = Json::parse(read(dir / "summary.json"));
   EXPECT_TRUE(resumed["complete"].get<bool>());
   EXPECT_EQ(resumed["checkpoint"]["resumed_at_step"], s["time"]["steps"]);
-  fdem::test::expect_same_outputs(ref, dir, kOutputFiles);
+  fdem::test::expect_same_outputs(ref, dir, fdem::test::kLongFiles);
 }
 
 TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
@@ -99,7 +87,7 @@ TEST(Resume, AfterSigkillTheRunResumesFromItsLastCheckpointBitIdentical) {
   // The killed run had written rows past its checkpoint (the next 64 KiB
   // came before the next checkpoint): the identity below needs them cut.
   EXPECT_GT(killed_at, resumed_at);
-  fdem::test::expect_same_outputs(ref, dir, kOutputFiles);
+  fdem::test::expect_same_outputs(ref, dir, fdem::test::kLongFiles);
 }
 
 // Two signals in a row: the second ends fdem at once in the handler (or,

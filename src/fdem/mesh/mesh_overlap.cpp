@@ -4,20 +4,14 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <vector>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/short_number.hpp"
 
 namespace fdem {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 /// A triangle at node v, counter-clockwise from v: (v, a, b). It turns about
 /// v from a to b, and runs along its edge {v, a} from v to a, along {v, b}
@@ -78,9 +72,9 @@ class FanCheck {
   /// its file's tags).
   std::string at(int32_t n) const {
     std::string where(1, '(');  // (appended, not "(" + ...: GCC 12 warns on that falsely)
-    where += number(mesh_.x[n]);
+    where += short_number(mesh_.x[n]);
     where += ", ";
-    where += number(mesh_.y[n]);
+    where += short_number(mesh_.y[n]);
     where += ')';
     return where;
   }
@@ -144,7 +138,7 @@ class FanCheck {
            "across others does (or two pieces joined at one node)");
     if (!elements.empty())
       fail("the triangles at the node " + at(v) + ", elements " + ids(elements) + ", turn " +
-           number(angle * 180 / std::numbers::pi) +
+           short_number(angle * 180 / std::numbers::pi) +
            " degrees about it, more than a full turn: "
            "they overlap");
   }

@@ -1,0 +1,16 @@
+#pragma once
+/// \file A number as messages show it.
+#include <sstream>
+#include <string>
+
+namespace fdem {
+
+/// `v` as an ostream writes it (6 significant digits: 0.0005, 1e-12), for
+/// messages.
+inline std::string short_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace fdem
