@@ -83,6 +83,9 @@ target_link_libraries(fdem PRIVATE fdem_lib CLI11::CLI11)
 set(FDEM_REPORT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/fdem_report.py)
 target_compile_definitions(fdem_lib PRIVATE FDEM_REPORT_SCRIPT="${FDEM_REPORT_SCRIPT}")
 configure_file(${FDEM_REPORT_SCRIPT} ${CMAKE_CURRENT_BINARY_DIR}/fdem_report.py COPYONLY)
+# The module it imports, beside it (Python finds it in the script's folder).
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/report_files.py
+               ${CMAKE_CURRENT_BINARY_DIR}/report_files.py COPYONLY)
 
 # A fuzz build holds the fuzz targets only; a test build replays their
 # corpus (tests/fuzz) among the other tests.

@@ -79,7 +79,9 @@ int write_report(const std::string& output_dir) {
                      "(apt-get install python3-numpy python3-matplotlib)");
   const std::string script = find_script().string();
   const auto locks = lock_report_folders(output_dir);
-  std::vector<std::string> args = {report_python, script, output_dir};
+  // -B: no __pycache__ of report_files.py beside the script (a write outside
+  // the output folder).
+  std::vector<std::string> args = {report_python, "-B", script, output_dir};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

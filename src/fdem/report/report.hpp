@@ -9,7 +9,7 @@ namespace fdem {
 /// python3-matplotlib (a python3 found on PATH may lack them).
 inline constexpr const char* report_python = "/usr/bin/python3";
 
-/// Runs `report_python fdem_report.py output_dir`. The script is looked up
+/// Runs `report_python -B fdem_report.py output_dir`. The script is looked up
 /// in the source tree fdem was built from (FDEM_REPORT_SCRIPT), then beside
 /// the running executable, where the build copies it.
 /// It writes `output_dir/index.html` and `output_dir/figures/*.png` (see
