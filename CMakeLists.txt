@@ -83,9 +83,11 @@ target_link_libraries(fdem PRIVATE fdem_lib CLI11::CLI11)
 set(FDEM_REPORT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/fdem_report.py)
 target_compile_definitions(fdem_lib PRIVATE FDEM_REPORT_SCRIPT="${FDEM_REPORT_SCRIPT}")
 configure_file(${FDEM_REPORT_SCRIPT} ${CMAKE_CURRENT_BINARY_DIR}/fdem_report.py COPYONLY)
-# The module it imports, beside it (Python finds it in the script's folder).
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/report_files.py
-               ${CMAKE_CURRENT_BINARY_DIR}/report_files.py COPYONLY)
+# The modules it imports, beside it (Python finds them in the script's folder).
+foreach(module report_files report_figures)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/${module}.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/${module}.py COPYONLY)
+endforeach()
 
 # A fuzz build holds the fuzz targets only; a test build replays their
 # corpus (tests/fuzz) among the other tests.

@@ -215,3 +215,41 @@ def note_skip(notes, folder, message):
     """Says on stderr, and later in index.html, what the report leaves out."""
     print(f"fdem report: {folder}: {message}", file=sys.stderr)
     notes.append(message)
+
+
+def data_array(path, piece, where, kind):
+    """The numbers of a DataArray of a VTU piece, three to a row."""
+    element = None if piece is None else piece.find(where)
+    if element is None:
+        raise BadFile(path, f"no UnstructuredGrid/Piece/{where}")
+    try:
+        return np.array((element.text or "").split(), kind).reshape(-1, 3)
+    except (ValueError, OverflowError):
+        raise BadFile(path, f"{where} should hold numbers, three to a point or a triangle")
+
+
+def read_vtu(path):
+    """Points (x, y) [m], triangles and velocity (vx, vy) [m/s] of an ASCII VTU file."""
+    piece = read_xml(path).find("UnstructuredGrid/Piece")
+    points = data_array(path, piece, "Points/DataArray", float)
+    cells = data_array(path, piece, "Cells/DataArray[@Name='connectivity']", int)
+    v = data_array(path, piece, "PointData/DataArray[@Name='velocity']", float)
+    if len(cells) == 0 or cells.min() < 0 or cells.max() >= len(points):
+        raise BadFile(path, f"the triangles should join the {len(points)} points")
+    if len(v) != len(points):
+        raise BadFile(path, f"{len(v)} velocities for {len(points)} points")
+    if not (np.isfinite(points).all() and np.isfinite(v).all()):
+        raise BadFile(path, "a point or a velocity is not finite")
+    return points[:, :2], cells, v[:, :2]
+
+
+def pvd_series(path, folder):
+    """(t [s], VTU path) of each DataSet of a fields.pvd file."""
+    series = []
+    for number, dataset in enumerate(read_xml(path).iter("DataSet"), start=1):
+        try:
+            series.append((float(dataset.get("timestep")),
+                           os.path.join(folder, dataset.get("file"))))
+        except (TypeError, ValueError):
+            raise BadFile(path, f"DataSet {number} should have a file and a numeric timestep")
+    return series
