@@ -56,7 +56,7 @@ target_link_libraries(fdem_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusp
                       nlohmann_json::nlohmann_json PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
 
 add_library(fdem_gmsh MODULE ${FDEM_GMSH_SOURCES} src/fdem/mesh/crack_geometry.cpp
-            src/fdem/mesh/plate_size.cpp)
+            src/fdem/io/plate_size.cpp)
 target_include_directories(fdem_gmsh PRIVATE src ${GMSH_INCLUDE_DIR})
 target_link_libraries(fdem_gmsh PRIVATE OpenMP::OpenMP_CXX ${GMSH_LIBRARY})
 target_compile_options(fdem_gmsh PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)

@@ -1,4 +1,4 @@
-// The plate sizes Gmsh can mesh (src/fdem/mesh/plate_size.hpp, issue 13
+// The plate sizes Gmsh can mesh (src/fdem/io/plate_size.hpp, issue 13
 // item 8): `--set geometry.width=1e-12` (or height; 1e-20, 5e-324) aborted
 // fdem inside Gmsh's mesher with exit 134, on run and on mesh. Such a plate
 // is now refused with exit 2 naming the key, before Gmsh is called; and
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fdem/io/case.hpp"
-#include "fdem/mesh/plate_size.hpp"
+#include "fdem/io/plate_size.hpp"
 #include "support/expect_input_error.hpp"
 #include "support/run_fdem.hpp"
 

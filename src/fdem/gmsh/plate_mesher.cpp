@@ -9,7 +9,7 @@
 #include "fdem/mesh/crack_geometry.hpp"
 #include "fdem/gmsh/gmsh_session.hpp"
 #include "fdem/mesh/mesh_builder.hpp"
-#include "fdem/mesh/plate_size.hpp"
+#include "fdem/io/plate_size.hpp"
 
 namespace fdem {
 

@@ -12,7 +12,7 @@
 #include "fdem/io/toml_overrides.hpp"
 #include "fdem/io/toml_reader.hpp"
 #include "fdem/io/toml_writer.hpp"
-#include "fdem/mesh/plate_size.hpp"
+#include "fdem/io/plate_size.hpp"
 
 namespace fdem {
 namespace {

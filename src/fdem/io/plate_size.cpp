@@ -1,4 +1,4 @@
-#include "fdem/mesh/plate_size.hpp"
+#include "fdem/io/plate_size.hpp"
 
 #include <algorithm>
 #include <cmath>
