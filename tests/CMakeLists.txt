@@ -23,6 +23,10 @@ foreach(suite unit physics regression)
 endforeach()
 
 # The include rules of docs/architecture.md, followed transitively.
+# fdem report's helpers (noise floor, positions along a crack, colours,
+# tables): Python's unittest, with Debian's numpy and matplotlib.
+add_test(NAME Report.PythonHelpers
+         COMMAND /usr/bin/python3 -B -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_helpers.py)
 add_test(NAME Architecture.IncludeRules
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
 

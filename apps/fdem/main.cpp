@@ -124,6 +124,10 @@ int run_command(int argc, char** argv) {
 
   CLI::App* report = app.add_subcommand("report", "figures (PNG) and index.html of a run or sweep");
   report->add_option("outdir", report_dir, "output folder of fdem run or fdem sweep")->required();
+  int report_jobs = 0;
+  report->add_option("--jobs", report_jobs,
+                     "figures drawn side by side, one process each (default: the machine's cores)")
+      ->check(CLI::Range(1, 1024));
 
   try {
     app.parse(argc, argv);
@@ -143,7 +147,7 @@ int run_command(int argc, char** argv) {
       // No run loop polls the flag: a signal ends these at once, as by default.
       fdem::restore_default_interrupt_handlers();
       if (fdem::interrupt_signal() != 0) return fdem::exit_interrupted;
-      return *mesh ? mesh_command(case_path, overrides, output) : fdem::write_report(report_dir);
+      return *mesh ? mesh_command(case_path, overrides, output) : fdem::write_report(report_dir, report_jobs);
     }
     if (*sweep) {
       fdem::Sweep s = fdem::read_sweep(sweep_path);

@@ -1,15 +1,23 @@
 """fdem report: PNG figures and an index.html for an fdem output folder.
 
-Usage: /usr/bin/python3 fdem_report.py OUTDIR      (what `fdem report OUTDIR` runs)
+Usage: /usr/bin/python3 fdem_report.py [--jobs J] OUTDIR   (what `fdem report OUTDIR` runs)
+
+The figures are drawn side by side by J processes (default: the cores this
+process may use; report_pool.py), with a progress line on stderr.
 
 A run folder (summary.json, sensors.csv, ...; SPEC 3.3) gets, in OUTDIR/figures:
-  traces.png               v_y of every sensor against time, the analysis window shaded
+  geometry.png             the plate, its mesh (from a VTU file of the folder), cracks,
+                           monitor pairs, sensors, the driven boundary (the paper's Fig. 3)
+  traces.png               v_y of every sensor against time, the analysis window shaded,
+                           and the last 5 periods of the window
   spectrum.png             amplitude spectrum of every sensor's v_y (log scale), the
-                           harmonics k f marked; read from spectrum.csv, else computed
-                           here from sensors.csv over analysis.window
+                           harmonics k f marked, and in dB re A1 with the noise floor;
+                           read from spectrum.csv, else computed here from sensors.csv
+                           over analysis.window
   crack_<C>.png            aperture and slip at the monitor pairs against time
-  crack_<C>_forces.png     F_N, F_T and mu F_N against time
-  crack_<C>_harmonics.png  harmonic amplitudes of aperture and slip against the pair
+  crack_<C>_forces.png     F_N, and F_T inside the friction bound +-mu F_N, against time
+  crack_<C>_harmonics.png  harmonic amplitudes of aperture and slip against the position
+                           along the crack [mm] (Figs. 12-13)
   line_<L>_bscan.png       B-scan of sensor line L: its velocity component against time
                            and the position along the line (the whole record, and the
                            last periods of the analysis window)
@@ -20,10 +28,13 @@ A run folder (summary.json, sensors.csv, ...; SPEC 3.3) gets, in OUTDIR/figures:
 and OUTDIR/index.html shows them with the numbers of summary.json.
 
 A sweep folder (sweep.csv, from `fdem sweep`) gets a run report in every point's
-folder, figures/spectra.png (the first sensor's spectrum of every point together)
-and an index.html with the table, linked to the points' reports; with two or
-more points that have snapshots, also figures/fields.png (a row per point, one
-colour scale: the paper's Fig. 5).
+folder, figures/spectra.png (the first sensor's spectrum of every point together:
+Fig. 9) and an index.html with the table, linked to the points' reports; with two
+or more points that have snapshots, also figures/fields.png (a row per point, one
+colour scale: the paper's Fig. 5); and the paper's layouts (report_paper.py):
+over a drive amplitude and a crack setting, fig04_matrix.png and
+fig06_08_drive<i>.png; over a drive amplitude alone with a crack,
+fig10_11_<C>.png and fig12_13_<C>.png.
 
 A folder of such folders (what `make run` writes: one sweep per figure) gets a
 report in each and an index.html linking them with their spectra.
@@ -42,9 +53,7 @@ of folder, when one of its files is not as fdem writes it (the message names the
 file, and the line where there is one), or when numpy or matplotlib is missing;
 4 when a figure or index.html cannot be written; 1 for an error in this script.
 """
-import csv
-import html
-import io
+import functools
 import math
 import os
 import sys
@@ -73,8 +82,8 @@ from report_files import (
     POSITIVE,
     read_csv,
     read_json,
-    read_text,
     read_toml,
+    say_skipped,
     sensor_columns,
     setting,
     spectrum_columns,
@@ -85,14 +94,10 @@ from report_files import (
     WHOLE,
     WINDOW,
 )
-
 from report_lines import sensor_line_figures
-
 from report_figures import (
     crack_figures,
     fields_figure,
-    plot_spectra,
-    replacing,
     save_figure,
     snapshots,
     spectrum_figure,
@@ -100,7 +105,11 @@ from report_figures import (
     traces_figure,
     Windowed,
 )
-
+from report_geometry import geometry_figure
+from report_pages import collection_page, read_sweep_csv, run_page, sweep_page
+from report_paper import sweep_figure_tasks, draw_sweep_figure
+from report_pool import default_jobs, run_tasks
+from report_style import point_label
 
 
 def fail(message):
@@ -109,11 +118,11 @@ def fail(message):
 
 
 class Run:
-    """One run's output folder: what it holds, loaded once. summary.json must
-    be there; what a missing or empty optional file leaves out is noted in
-    skipped."""
+    """One run's output folder: what it holds, each file read when first
+    needed. summary.json must be there; what a missing or empty optional file
+    leaves out is noted in skipped. label: the point's swept values."""
 
-    def __init__(self, folder):
+    def __init__(self, folder, label=""):
         self.folder = folder
         self.figures = os.path.join(folder, "figures")
         self.skipped = []
@@ -125,6 +134,8 @@ class Run:
             self.skip("case.resolved.toml is missing: drawn with the default analysis settings")
         self.name = (self.from_summary(("case",), TEXT) or self.from_case(("name",), TEXT)
                      or os.path.basename(folder))
+        self.label = label
+        self.title = f"{self.name}, {label}" if label else self.name
         self.window = self.from_case(("analysis", "window"), WINDOW, [-math.inf, math.inf])
         self.taper = self.from_case(("analysis", "taper"), TAPER, "rectangular")
         self.harmonics = self.from_case(("analysis", "harmonics"), WHOLE, 5)
@@ -133,21 +144,30 @@ class Run:
                             or self.from_case(("excitation", 0, "frequency"), POSITIVE))
         self.friction = self.from_case(("contact", "friction"), NUMBER)
         self.crack_pairs = self.from_case(("monitors", "crack_pairs"), COUNT)
+        self.height = self.from_case(("geometry", "height"), POSITIVE)
         self.amplitudes = {  # sensor -> its A_k in summary.json (null: nan)
             s: [math.nan if a is None else a
                 for a in self.from_summary(("sensors", s, "vy", "harmonics"), AMPLITUDES, [])]
             for s in self.from_summary(("sensors",), TABLE, {})}
         sensors = self.from_case(("sensors",), TABLES)
-        self.sensor_names = None if sensors is None else [
+        self.case_sensors = None if sensors is None else [
             self.from_case(("sensors", i, "name"), TEXT, "") for i in range(len(sensors))]
-        if os.path.exists(self.path("sensors.csv")):
-            self.sensors = read_csv(self.path("sensors.csv"),
-                                    lambda header: sensor_columns(header, self.sensor_names))
-            self.sensor_names = [c[:-3] for c in self.sensors if c.endswith(".vy")]
-        else:
-            self.sensors = None
-            self.skip("sensors.csv is missing: no traces.png")
         self.snapshots = snapshots(self)
+        self._cracks = {}
+
+    @functools.cached_property
+    def sensors(self):
+        if not os.path.exists(self.path("sensors.csv")):
+            self.skip("sensors.csv is missing: no traces.png")
+            return None
+        return read_csv(self.path("sensors.csv"),
+                        lambda header: sensor_columns(header, self.case_sensors))
+
+    @property
+    def sensor_names(self):
+        if self.sensors is None:
+            return self.case_sensors
+        return [c[:-3] for c in self.sensors if c.endswith(".vy")]
 
     def path(self, name):
         return os.path.join(self.folder, name)
@@ -162,17 +182,38 @@ class Run:
         note_skip(self.skipped, self.folder, message)
 
     def crack_names(self):
-        """The cracks the run monitors, as summary.json and case.resolved.toml name them."""
+        """The cracks of the run: those of case.resolved.toml in its order,
+        then those only summary.json or a crack_<C>.csv file names."""
         cracks = self.from_case(("geometry", "cracks"), TABLES, [])
-        names = {self.from_case(("geometry", "cracks", i, "name"), TEXT, "")
-                 for i, crack in enumerate(cracks) if crack.get("enabled") is not False}
-        return (names | set(self.from_summary(("cracks",), TABLE, {}))) - {""}
+        names = [self.from_case(("geometry", "cracks", i, "name"), TEXT, "")
+                 for i, crack in enumerate(cracks) if crack.get("enabled") is not False]
+        files = {n[6:-4] for n in list_folder(self.folder)
+                 if n.startswith("crack_") and n.endswith(".csv")}
+        others = sorted((set(self.from_summary(("cracks",), TABLE, {})) | files) - set(names))
+        return [n for n in dict.fromkeys(names + others) if n]
 
+    def crack_data(self, crack):
+        """crack_<C>.csv's columns, or None (said) when it is missing."""
+        if crack not in self._cracks:
+            path = self.path(f"crack_{crack}.csv")
+            if not os.path.exists(path):
+                self.skip(f"crack_{crack}.csv is missing: no crack_{crack}*.png")
+                self._cracks[crack] = None
+            else:
+                data = read_csv(path, crack_columns)
+                pairs = (len(data) - 3) // 2
+                if self.crack_pairs not in (None, pairs):
+                    raise BadFile(path, f"{pairs} monitor pairs, case.resolved.toml has "
+                                  f"monitors.crack_pairs = {self.crack_pairs}", 1)
+                self._cracks[crack] = data
+        return self._cracks[crack]
+
+    @functools.cached_property
     def spectra(self):
         """Sensor name -> (f [Hz], |V_y| [m/s]) from spectrum.csv, else computed."""
         path = self.path("spectrum.csv")
         if os.path.exists(path):
-            table = read_csv(path, lambda header: spectrum_columns(header, self.sensor_names))
+            table = read_csv(path, lambda header: spectrum_columns(header, self.case_sensors))
             if len(table["f"]):
                 return {c[:-7]: (table["f"], table[c]) for c in table if c.endswith(".vy_amp")}
             self.skip("spectrum.csv has no rows: the spectrum is computed from sensors.csv")
@@ -192,150 +233,90 @@ class Run:
         return f"figures/{name}"
 
 
-def flatten(value, prefix=""):
-    """summary.json as (dotted key, value) rows."""
-    if isinstance(value, dict):
-        for k, v in value.items():
-            yield from flatten(v, f"{prefix}.{k}" if prefix else k)
+RUNS = {}  # folder -> Run, in each process (forked workers start with the main one's)
+
+
+def load_run(folder, label=""):
+    if folder not in RUNS:
+        RUNS[folder] = Run(folder, label)
+    return RUNS[folder]
+
+
+def run_figure_tasks(run):
+    """The figure tasks of a run folder: (name for the progress line, task)."""
+    keys = [("geometry", None), ("traces", None), ("spectrum", None)]
+    keys += [("crack", c) for c in run.crack_names()]
+    keys += [("lines", None), ("fields", None)]
+    return [(f"{os.path.basename(run.folder)}/{key}" + (f" {arg}" if arg else ""),
+             ("run", run.folder, key, arg)) for key, arg in keys]
+
+
+def draw_run_figure(run, key, arg):
+    """The figures of one task of a run: their paths in the folder."""
+    if key == "geometry":
+        return [geometry_figure(run)[0]]
+    if key == "traces":
+        return [traces_figure(run)]
+    if key == "spectrum":
+        return [spectrum_figure(run, run.spectra)]
+    if key == "crack":
+        data = run.crack_data(arg)
+        return [] if data is None else crack_figures(run, arg, data)
+    if key == "lines":
+        return sensor_line_figures(run)
+    return [fields_figure(run)]  # the velocity snapshots (report_figures.fields_figure)
+
+
+def perform(task):
+    """One task, in a worker: (what it drew, the notes of the folders it read)."""
+    if task[0] == "run":
+        _, folder, key, arg = task
+        run = load_run(folder)
+        drawn = draw_run_figure(run, key, arg)
     else:
-        yield prefix, value
+        _, folder, key, arg = task
+        drawn = draw_sweep_figure(SWEEPS[folder], key, arg)
+    return drawn, {f: r.skipped for f, r in RUNS.items() if r.skipped}
 
 
-def show(value):
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    if isinstance(value, list):  # nested lists (per point, per pair) keep their brackets
-        return ", ".join(f"[{show(v)}]" if isinstance(v, list) else show(v) for v in value)
-    return str(value)
+class Sweep:
+    """A sweep folder: sweep.csv, the swept keys and the points that have a
+    summary.json as (label, values by key, Run)."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.name = os.path.basename(os.path.abspath(folder))
+        self.header, self.rows = read_sweep_csv(os.path.join(folder, "sweep.csv"))
+        self.keys = self.header[1:self.header.index("status")]
+        self.skipped = []
+        self.points = []
+        status = self.header.index("status")
+        for row in self.rows:
+            path = os.path.join(folder, row[0])
+            if os.path.exists(os.path.join(path, "summary.json")):
+                values = dict(zip(self.keys, row[1:status]))
+                run = Run(path)  # the label needs the plate's height (strain = A_d / H)
+                label = point_label(self.keys, row[1:status], run.height) or row[0]
+                run.label, run.title = label, f"{run.name}, {label}"
+                RUNS[path] = run
+                self.points.append((label, values, run))
+            elif row[status] == "complete":
+                note_skip(self.skipped, folder, f"{row[0]}/summary.json is missing: "
+                          f"no report of {row[0]}")
+
+    def runs(self):
+        return [(label, run) for label, _, run in self.points]
 
 
-def show_cell(text):
-    """A sweep.csv cell: numbers to 6 digits, words (the contact class) as they are."""
-    try:
-        return show(float(text))
-    except ValueError:
-        return text
+SWEEPS = {}
 
 
-def key_numbers(run):
-    rows = list(flatten(run.summary))
-    for s, h in run.amplitudes.items():
-        if len(h) >= 2 and h[0]:
-            rows.append((f"sensors.{s}.vy.A2/A1", h[1] / h[0]))
-    return rows
-
-
-def write_html(folder, title, body, skipped):
-    """index.html; skipped: what the report left out, said at the top."""
-    if skipped:
-        body = ("<div class='skipped'><b>Missing or empty files</b><ul>"
-                + "".join(f"<li>{html.escape(m)}</li>" for m in skipped) + "</ul></div>\n" + body)
-    page = ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
-            f"<title>{html.escape(title)}</title><style>"
-            "body{font-family:sans-serif;margin:2em;max-width:1100px}"
-            "img{max-width:100%;display:block;margin:1em 0}"
-            "table{border-collapse:collapse;font-size:90%}"
-            "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}"
-            ".skipped{background:#fff4d6;border:1px solid #e0b84c;padding:0.3em 1em}"
-            f"</style></head><body>\n<h1>{html.escape(title)}</h1>\n{body}</body></html>\n")
-    # A folder name that is not UTF-8 is written escaped, not refused.
-    with replacing(os.path.join(folder, "index.html")) as f:
-        f.write(page.encode("utf-8", errors="backslashreplace"))
-
-
-def table_html(header, rows):
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
-    body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>\n" for row in rows)
-    return f"<table><tr>{head}</tr>\n{body}</table>\n"
-
-
-def run_report(folder):
-    """Figures and index.html of one run folder; returns the Run and its spectra."""
-    run = Run(folder)
-    spectra = run.spectra()
-    figures = [traces_figure(run), spectrum_figure(run, spectra)]
-    cracks = {n[6:-4] for n in list_folder(folder) if n.startswith("crack_") and n.endswith(".csv")}
-    for crack in sorted(cracks | run.crack_names()):
-        path = run.path(f"crack_{crack}.csv")
-        if not os.path.exists(path):
-            run.skip(f"crack_{crack}.csv is missing: no crack_{crack}*.png")
-            continue
-        data = read_csv(path, crack_columns)
-        pairs = (len(data) - 3) // 2
-        if run.crack_pairs not in (None, pairs):
-            raise BadFile(path, f"{pairs} monitor pairs, case.resolved.toml has "
-                          f"monitors.crack_pairs = {run.crack_pairs}", 1)
-        figures += crack_figures(run, crack, data)
-    figures += sensor_line_figures(run)
-    figures.append(fields_figure(run))
-    numbers = table_html(["summary.json", "value"],
-                         [(html.escape(k), html.escape(show(v))) for k, v in key_numbers(run)])
-    images = "".join(f"<img src='{f}' alt='{f}'>\n" for f in figures if f)
-    write_html(folder, f"fdem run: {run.name}", images + "<h2>Key numbers</h2>\n" + numbers,
-               run.skipped)
-    return run, spectra
-
-
-def read_sweep_csv(path):
-    """The header and the rows of a sweep.csv, each row as long as the header
-    and naming a point's folder."""
-    reader = csv.reader(io.StringIO(read_text(path), newline=""), strict=True)
-    try:
-        header = next(reader, [])
-        if (header[:1] != ["point"] or "status" not in header[:-1]
-                or header[header.index("status") + 1] != "exit"):
-            raise BadFile(path, "the header should be point, the swept keys, status, exit, ...", 1)
-        rows = []
-        for row in reader:
-            if len(row) != len(header):
-                raise BadFile(path, f"{len(row)} fields, the header has {len(header)}",
-                              reader.line_num)
-            if row[0] in ("", ".", "..") or "/" in row[0] or "\0" in row[0]:
-                raise BadFile(path, f"point {clip(row[0])} is not a folder name", reader.line_num)
-            rows.append(row)
-    except csv.Error as e:
-        raise BadFile(path, str(e), reader.line_num)
-    return header, rows
-
-
-def sweep_report(folder):
-    header, rows = read_sweep_csv(os.path.join(folder, "sweep.csv"))
-    keys = header[1:header.index("status")]
-    spectra = {}
-    fundamental, count = None, 5
-    cells = []
-    runs = []
-    skipped = []
-    for row in rows:
-        point = row[0]
-        link = html.escape(point)
-        if os.path.exists(os.path.join(folder, point, "summary.json")):
-            run, run_spectra = run_report(os.path.join(folder, point))
-            link = f"<a href='{html.escape(point)}/index.html'>{link}</a>"
-            label = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, row[1:]) if v)
-            runs.append((label or point, run))
-            if run_spectra:  # the first sensor's
-                spectra[label or point] = next(iter(run_spectra.values()))
-                fundamental = fundamental or run.fundamental
-                count = run.harmonics
-        elif row[header.index("status")] == "complete":
-            note_skip(skipped, folder, f"{point}/summary.json is missing: no report of {point}")
-        measured = header.index("exit") + 1
-        cells.append([link] + [html.escape(c) for c in row[1:measured]] +
-                     [html.escape(show_cell(c)) for c in row[measured:]])
-    body = ""
-    if spectra:
-        fig, ax = plt.subplots(figsize=(9, 5.5))
-        plot_spectra(ax, spectra, fundamental, count)
-        ax.set_ylabel("|V_y| of the first sensor [m/s]")
-        ax.set_title(f"{os.path.basename(os.path.abspath(folder))}: spectra of every point", pad=14)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, os.path.join(folder, "figures", "spectra.png"))
-        body += "<img src='figures/spectra.png' alt='spectra'>\n"
-    body += sweep_fields_figure(folder, runs)
-    body += "<h2>sweep.csv</h2>\n" + table_html(header, cells)
-    write_html(folder, f"fdem sweep: {os.path.basename(os.path.abspath(folder))}", body, skipped)
+def sweep_tasks(sweep):
+    """The sweep's own figures: the spectra of every point (Fig. 9), the
+    snapshots (Fig. 5, report_figures.sweep_fields_figure), the paper's layouts."""
+    keys = [("spectra", None), ("fields", None)] + sweep_figure_tasks(sweep)
+    return [(f"{sweep.name}/{key}" + (f" {arg}" if arg is not None else ""),
+             ("sweep", sweep.folder, key, arg)) for key, arg in keys]
 
 
 def kind(folder):
@@ -346,39 +327,82 @@ def kind(folder):
     return None
 
 
-def collection_report(folder, parts):
-    body = ""
-    for name in parts:
-        path = os.path.join(folder, name)
-        if kind(path) == "sweep":
-            sweep_report(path)
-            images = ["figures/spectra.png", "figures/fields.png"]
-        else:
-            run_report(path)
-            images = ["figures/spectrum.png"]
-        body += f"<h2><a href='{html.escape(name)}/index.html'>{html.escape(name)}</a></h2>\n"
-        for image in images:
-            if os.path.exists(os.path.join(path, image)):
-                src = html.escape(f"{name}/{image}")
-                body += f"<a href='{html.escape(name)}/index.html'><img src='{src}' alt='{src}'></a>\n"
-    write_html(folder, f"fdem: {os.path.basename(os.path.abspath(folder))}", body, [])
+def plan(folder, parts):
+    """The pages to write (("run"|"sweep"|"collection", ...)) and the figure
+    tasks they need, in the order they are written."""
+    pages, tasks = [], []
+
+    def add_sweep(path, up):
+        sweep = SWEEPS[path] = Sweep(path)
+        runs = sweep.runs()
+        for i, (label, run) in enumerate(runs):
+            across = [(runs[j][1].folder, ("previous: " if j < i else "next: ") + runs[j][0])
+                      for j in (i - 1, i + 1) if 0 <= j < len(runs)]
+            run_tasks_of = run_figure_tasks(run)
+            pages.append(("run", run, run_tasks_of, path, across))
+            tasks.extend(run_tasks_of)
+        own = sweep_tasks(sweep)
+        pages.append(("sweep", sweep, own, up))
+        tasks.extend(own)
+
+    if kind(folder) == "sweep":
+        add_sweep(folder, None)
+    elif kind(folder) == "run":
+        run = load_run(folder)
+        own = run_figure_tasks(run)
+        pages.append(("run", run, own, None, []))
+        tasks.extend(own)
+    else:
+        for name in parts:
+            path = os.path.join(folder, name)
+            if kind(path) == "sweep":
+                add_sweep(path, folder)
+            else:
+                run = load_run(path)
+                own = run_figure_tasks(run)
+                pages.append(("run", run, own, folder, []))
+                tasks.extend(own)
+        pages.append(("collection", folder, parts))
+    return pages, tasks
 
 
 def main(argv):
-    if len(argv) != 2:
-        fail("usage: fdem_report.py OUTDIR")
-    folder = argv[1]
+    args = argv[1:]
+    jobs = default_jobs()
+    if len(args) == 3 and args[0] == "--jobs" and args[1].isdigit() and int(args[1]) > 0:
+        jobs, args = int(args[1]), args[2:]
+    if len(args) != 1:
+        fail("usage: fdem_report.py [--jobs J] OUTDIR")
+    folder = args[0]
     parts = sorted(d for d in list_folder(folder) if kind(os.path.join(folder, d))) \
         if os.path.isdir(folder) else []
-    if kind(folder) == "sweep":
-        sweep_report(folder)
-    elif kind(folder) == "run":
-        run_report(folder)
-    elif parts:
-        collection_report(folder, parts)
-    else:
+    if not kind(folder) and not parts:
         fail(f"'{folder}' holds neither summary.json (a run), sweep.csv (a sweep) "
              "nor folders of either")
+    pages, tasks = plan(folder, parts)
+    # The heaviest first (the sweeps' figures read every point), so that the
+    # last to finish are short.
+    order = sorted(range(len(tasks)), key=lambda i: tasks[i][1][0] != "sweep")
+    results = run_tasks(perform, [tasks[i] for i in order], jobs)
+    drawn = {}
+    for i, (figures, notes) in zip(order, results):
+        drawn[tasks[i][1]] = figures
+        for path, messages in notes.items():
+            for m in messages:
+                RUNS[path].skip(m)
+    for run in RUNS.values():
+        say_skipped(run.folder, run.skipped)
+    for page in pages:
+        if page[0] == "run":
+            _, run, own, up, across = page
+            run_page(run, [f for _, t in own for f in drawn[t] if f], up, across)
+        elif page[0] == "sweep":
+            _, sweep, own, up = page
+            say_skipped(sweep.folder, sweep.skipped)
+            siblings = [p[1].folder for p in pages if p[0] == "sweep"]
+            sweep_page(sweep, {t[2:]: drawn[t] for _, t in own}, up, siblings)
+        else:
+            collection_page(page[1], page[2], [p[1] for p in pages if p[0] == "sweep"])
     print(f"fdem report: wrote {os.path.join(folder, 'index.html')}")
 
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fdem/core/cache_dir.hpp"
@@ -69,7 +70,7 @@ std::vector<std::string> report_environment() {
 
 }  // namespace
 
-int write_report(const std::string& output_dir) {
+int write_report(const std::string& output_dir, int jobs) {
   std::error_code ec;
   if (!fs::is_directory(output_dir, ec))
     throw InputError("'" + output_dir + "' is not a folder: give a run or a sweep output folder");
@@ -81,7 +82,9 @@ int write_report(const std::string& output_dir) {
   const auto locks = lock_report_folders(output_dir);
   // -B: no __pycache__ of report_files.py beside the script (a write outside
   // the output folder).
-  std::vector<std::string> args = {report_python, "-B", script, output_dir};
+  std::vector<std::string> args = {report_python, "-B", script};
+  if (jobs > 0) args.insert(args.end(), {"--jobs", std::to_string(jobs)});
+  args.push_back(output_dir);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

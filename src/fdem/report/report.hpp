@@ -9,7 +9,8 @@ namespace fdem {
 /// python3-matplotlib (a python3 found on PATH may lack them).
 inline constexpr const char* report_python = "/usr/bin/python3";
 
-/// Runs `report_python -B fdem_report.py output_dir`. The script is looked up
+/// Runs `report_python -B fdem_report.py [--jobs J] output_dir` (J > 0:
+/// figures drawn by J processes; 0: as many as the machine has cores). The script is looked up
 /// in the source tree fdem was built from (FDEM_REPORT_SCRIPT), then beside
 /// the running executable, where the build copies it.
 /// It writes `output_dir/index.html` and `output_dir/figures/*.png` (see
@@ -25,6 +26,6 @@ inline constexpr const char* report_python = "/usr/bin/python3";
 /// a run folder directly in it (the report holds their locks, FolderLock,
 /// while it draws); OutputError when one of the report's outputs there is
 /// a symbolic link (refuse_unsafe_report_outputs).
-int write_report(const std::string& output_dir);
+int write_report(const std::string& output_dir, int jobs = 0);
 
 }  // namespace fdem

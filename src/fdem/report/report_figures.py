@@ -11,6 +11,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from report_files import list_folder, pvd_series, read_vtu
+from report_geometry import pair_positions
+from report_style import crack_title, decibels, distinct_colors, noise_floor
 
 DPI = 110
 MICRO = 1e6  # m -> um
@@ -73,6 +75,20 @@ def save_figure(fig, path):
     plt.close(fig)
 
 
+ZOOM_PERIODS = 5  # the zoomed panels: the last periods of the analysis window
+
+
+def zoom_span(run, t):
+    """(t0, t1) [s] of the last ZOOM_PERIODS periods of the analysis window
+    (of the record where the window is not finite), or None when the record
+    is not much longer than that."""
+    if not run.fundamental or len(t) < 2:
+        return None
+    end = min(run.window[1], t[-1]) if math.isfinite(run.window[1]) else t[-1]
+    start = end - ZOOM_PERIODS / run.fundamental
+    return (start, end) if start > t[0] + (t[-1] - t[0]) / 4 else None
+
+
 def shade_window(ax, run):
     if all(math.isfinite(t) for t in run.window):
         ax.axvspan(run.window[0] * 1e3, run.window[1] * 1e3, color="0.9", label="analysis window")
@@ -86,17 +102,24 @@ def mark_harmonics(ax, fundamental, count):
                 ha="center", va="bottom", fontsize=8, color="0.4")
 
 
+def legend_outside(ax, **options):
+    """The legend to the right of the axes, off the data."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0, fontsize=7,
+              **options)
+
+
 def plot_spectra(ax, spectra, fundamental, count):
-    """Spectra on a log amplitude axis, labels -> (f, amp); harmonics marked."""
+    """Spectra on a log amplitude axis, labels -> (f, amp), each in its own
+    colour; harmonics marked."""
     f_max = (count + 1) * fundamental if fundamental else math.inf
     shown = []
-    for label, (f, amp) in spectra.items():
-        ax.semilogy(f / 1e3, amp, linewidth=1, label=label)
+    for color, (label, (f, amp)) in zip(distinct_colors(len(spectra)), spectra.items()):
+        ax.semilogy(f / 1e3, amp, linewidth=1, label=label, color=color)
         shown.append(amp[(f <= f_max) & (amp > 0)])
     if fundamental:
         mark_harmonics(ax, fundamental, count)
         ax.set_xlim(0, f_max / 1e3)
-    shown = np.concatenate(shown)
+    shown = np.concatenate(shown) if shown else np.array([])
     if shown.size:  # fit the amplitudes shown, down to 1e-12 of the largest
         top = float(shown.max())
         ax.set_ylim(max(float(shown.min()) / 2, top * 1e-12), top * 3)
@@ -104,41 +127,89 @@ def plot_spectra(ax, spectra, fundamental, count):
     ax.grid(True, which="major", alpha=0.3)
 
 
+def first_harmonic(f, amp, fundamental):
+    """A1: the largest amplitude within 2 bins of the fundamental."""
+    df = f[1] - f[0] if len(f) > 1 else math.inf
+    near = np.abs(f - fundamental) <= 2 * df
+    return float(np.max(amp[near])) if near.any() else math.nan
+
+
+def plot_decibels(ax, f, amp, fundamental, count, color="C0", label=None):
+    """One spectrum in dB relative to its A1, with its noise floor (the
+    median away from the harmonics, report_style.noise_floor) dashed;
+    returns the floor [dB re A1]."""
+    a1 = first_harmonic(f, amp, fundamental)
+    floor = decibels(noise_floor(f, amp, fundamental, count), a1)
+    keep = f <= (count + 1) * fundamental
+    ax.plot(f[keep] / 1e3, decibels(amp[keep], a1), linewidth=0.9, color=color, label=label)
+    if math.isfinite(floor):
+        ax.axhline(floor, color=color, linestyle="--", linewidth=0.9)
+    ax.set_xlim(0, (count + 1) * fundamental / 1e3)
+    ax.set_ylim(max(np.nanmin(decibels(amp[keep & (amp > 0)], a1), initial=0) - 5, -200), 8)
+    ax.set_xlabel("f [kHz]")
+    ax.grid(True, alpha=0.3)
+    return floor
+
+
 def traces_figure(run):
+    """v_y of every sensor: the whole record (the window shaded) and, beside
+    it, the last ZOOM_PERIODS periods of the window, where the distortion shows."""
     names = run.sensor_names
     if run.sensors is None or not names:
         return None
     if len(run.sensors["t"]) == 0:
         run.skip("sensors.csv has no rows: no traces.png")
         return None
-    fig, axes = plt.subplots(len(names), 1, sharex=True, squeeze=False,
-                             figsize=(8, 1.2 + 2.2 * len(names)))
-    t = run.sensors["t"] * 1e3
-    for ax, s in zip(axes[:, 0], names):
-        shade_window(ax, run)
-        ax.plot(t, run.sensors[f"{s}.vy"], linewidth=0.8, color="C0")
-        ax.set_ylabel(f"{s}: v_y [m/s]")
-        ax.grid(True, alpha=0.3)
-    axes[-1, 0].set_xlabel("t [ms]")
-    axes[0, 0].set_title(f"{run.name}: sensor velocity v_y")
+    t = run.sensors["t"]
+    zoom = zoom_span(run, t)
+    fig, axes = plt.subplots(len(names), 2 if zoom else 1, squeeze=False,
+                             figsize=(11 if zoom else 8, 1.4 + 2.2 * len(names)),
+                             gridspec_kw={"width_ratios": [1.6, 1]} if zoom else None)
+    for row, s in zip(axes, names):
+        shade_window(row[0], run)
+        row[0].plot(t * 1e3, run.sensors[f"{s}.vy"], linewidth=0.6, color="C0")
+        row[0].set_ylabel(f"{s}: v_y [m/s]")
+        if zoom:
+            keep = (t >= zoom[0]) & (t <= zoom[1])
+            row[1].plot(t[keep] * 1e3, run.sensors[f"{s}.vy"][keep], linewidth=1, color="C0")
+        for ax in row:
+            ax.grid(True, alpha=0.3)
+            ax.set_xlabel("t [ms]")
+    axes[0, 0].set_title("whole record (grey: the analysis window)", fontsize=9)
+    if zoom:
+        axes[0, 1].set_title(f"the last {ZOOM_PERIODS} periods of the window", fontsize=9)
+    fig.suptitle(f"{run.title}: sensor velocity v_y")
     fig.tight_layout()
     return run.save(fig, "traces.png")
 
 
 def spectrum_figure(run, spectra):
+    """The amplitude spectrum on a log axis with summary.json's A_k, and in
+    dB relative to A1 with the window's noise floor."""
     if not spectra:
         return None
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    db = bool(run.fundamental)
+    fig, axes = plt.subplots(1, 2 if db else 1, squeeze=False, figsize=(13 if db else 8, 4.8))
+    ax = axes[0, 0]
     plot_spectra(ax, spectra, run.fundamental, run.harmonics)
-    for i, s in enumerate(spectra):
+    colors = distinct_colors(len(spectra))
+    for color, s in zip(colors, spectra):
         harmonics = run.amplitudes.get(s)
         if harmonics and run.fundamental:
             k = np.arange(1, len(harmonics) + 1)
             ax.plot(k * run.fundamental / 1e3, harmonics, "o", markerfacecolor="none",
-                    color=f"C{i}", label=f"{s}: A_k (summary.json)")
+                    color=color, label=f"{s}: A_k (summary.json)")
     ax.set_ylabel("|V_y| [m/s]")
-    ax.set_title(f"{run.name}: amplitude spectrum of v_y ({run.taper} window)", pad=14)
-    ax.legend(fontsize=8)
+    ax.set_title(f"amplitude ({run.taper} window)", fontsize=9, pad=14)
+    legend_outside(ax) if not db else ax.legend(fontsize=7, loc="lower left")
+    if db:
+        floors = [plot_decibels(axes[0, 1], f, amp, run.fundamental, run.harmonics, color, s)
+                  for color, (s, (f, amp)) in zip(colors, spectra.items())]
+        mark_harmonics(axes[0, 1], run.fundamental, run.harmonics)
+        axes[0, 1].set_ylabel("|V_y| [dB re A1]")
+        axes[0, 1].set_title("dB re A1; dashed: noise floor = " +
+                             ", ".join(f"{x:.0f} dB" for x in floors), fontsize=9, pad=14)
+    fig.suptitle(f"{run.title}: amplitude spectrum of v_y")
     fig.tight_layout()
     return run.save(fig, "spectrum.png")
 
@@ -147,9 +218,27 @@ def pair_colors(count):
     return plt.cm.viridis(np.linspace(0, 1, max(count, 1)))
 
 
-def pair_colorbar(fig, axes, count):
-    mappable = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(1, max(count, 2)))
-    fig.colorbar(mappable, ax=axes, label="monitor pair (along the crack)")
+def pair_colorbar(fig, axes, positions):
+    """The colour scale of the pairs: their position along the crack [mm]."""
+    mappable = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(
+        positions[0] * 1e3, positions[-1] * 1e3 if len(positions) > 1 else positions[0] * 1e3 + 1))
+    fig.colorbar(mappable, ax=axes, label="monitor pair: position along the crack s [mm]")
+
+
+def draw_forces(axes, run, t, data, zoom=None):
+    """F_N on axes[0]; F_T on axes[1] inside the friction bound +-mu F_N,
+    shaded (with mu = 1 a line of mu F_N would hide F_N)."""
+    keep = np.ones(len(t), bool) if zoom is None else (t >= zoom[0]) & (t <= zoom[1])
+    tk = t[keep] * 1e3
+    axes[0].plot(tk, data["FN"][keep], linewidth=0.8, color="C0", label="F_N")
+    mu = run.friction
+    if mu is not None:
+        axes[1].fill_between(tk, -mu * data["FN"][keep], mu * data["FN"][keep], color="0.85",
+                             linewidth=0, label=f"|F_T| <= mu F_N (mu = {mu:g})")
+    axes[1].plot(tk, data["FT"][keep], linewidth=0.8, color="C1", label="F_T")
+    for ax, what in zip(axes, ("F_N [N/m]", "F_T [N/m]")):
+        ax.set_ylabel(what)
+        ax.grid(True, alpha=0.3)
 
 
 def crack_figures(run, crack, data):
@@ -160,6 +249,8 @@ def crack_figures(run, crack, data):
     if len(t) == 0:
         run.skip(f"crack_{crack}.csv has no rows: no crack_{crack}*.png")
         return []
+    xyz, source = pair_positions(run, crack, len(a))
+    positions = xyz[0] if xyz is not None else np.arange(1, len(a) + 1) / 1e3
     figures = []
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(9, 6.5))
     for ax, columns, what in ((axes[0], a, "aperture a"), (axes[1], s, "slip s")):
@@ -169,42 +260,57 @@ def crack_figures(run, crack, data):
         ax.set_ylabel(f"{what} [um]")
         ax.grid(True, alpha=0.3)
     axes[1].set_xlabel("t [ms]")
-    axes[0].set_title(f"{run.name}: crack {crack}, {len(a)} monitor pairs")
-    pair_colorbar(fig, axes, len(a))
+    axes[0].set_title(f"{run.title}: {crack_title(crack)}, {len(a)} monitor pairs", fontsize=10)
+    pair_colorbar(fig, axes, positions)
     figures.append(run.save(fig, f"crack_{crack}.png"))
 
-    fig, ax = plt.subplots(figsize=(9, 4))
-    mu = run.friction
-    if mu is not None:
-        ax.plot(t * 1e3, mu * data["FN"], color="0.6", linestyle="--", linewidth=1.5,
-                label=f"mu F_N (mu = {mu:g})")
-    ax.plot(t * 1e3, data["FN"], linewidth=0.8, label="F_N")
-    ax.plot(t * 1e3, data["FT"], linewidth=0.8, label="F_T")
-    ax.set_xlabel("t [ms]")
-    ax.set_ylabel("contact force [N/m]")
-    ax.set_title(f"{run.name}: crack {crack}, normal and tangential contact force")
-    ax.legend(fontsize=8)
-    ax.grid(True, alpha=0.3)
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(9, 5.5))
+    draw_forces(axes, run, t, data)
+    for ax in axes:
+        legend_outside(ax)
+    axes[1].set_xlabel("t [ms]")
+    axes[0].set_title(f"{run.title}: {crack_title(crack)}, normal and tangential contact force",
+                      fontsize=10)
     fig.tight_layout()
     figures.append(run.save(fig, f"crack_{crack}_forces.png"))
 
     if run.fundamental:
-        fig, axes = plt.subplots(1, 2, sharey=True, figsize=(10, 4.2))
-        for ax, columns, what in ((axes[0], a, "aperture"), (axes[1], s, "slip")):
-            signals = [Windowed(t, data[c], run.window, run.taper) for c in columns]
-            pairs = np.arange(1, len(columns) + 1)
-            for k in range(1, run.harmonics + 1):
-                amps = [x.amplitude_at(k * run.fundamental) * MICRO for x in signals]
-                ax.semilogy(pairs, amps, "o-", markersize=3, linewidth=0.8, label=f"A{k}")
-            ax.set_xlabel("monitor pair (along the crack)")
-            ax.set_title(f"{what} harmonics")
-            ax.grid(True, alpha=0.3)
-        axes[0].set_ylabel("amplitude at k f [um]")
-        axes[1].legend(fontsize=8)
-        fig.suptitle(f"{run.name}: crack {crack}")
-        fig.tight_layout()
-        figures.append(run.save(fig, f"crack_{crack}_harmonics.png"))
+        figures.append(crack_harmonics_figure(run, crack, data, a, s, positions, source))
     return figures
+
+
+def pair_harmonics(run, t, data, columns):
+    """A_k [m] of each column over the window: rows pairs, columns k = 1..n."""
+    signals = [Windowed(t, data[c], run.window, run.taper) for c in columns]
+    return np.array([[x.amplitude_at(k * run.fundamental) for k in range(1, run.harmonics + 1)]
+                     for x in signals]).reshape(len(columns), run.harmonics)
+
+
+def draw_pair_harmonics(ax, positions, amps, what):
+    """A_k [um] against the pairs' position along the crack [mm], centred on 0."""
+    for k in range(amps.shape[1]):
+        ax.semilogy(positions * 1e3, amps[:, k] * MICRO, "o-", markersize=3, linewidth=0.8,
+                    label=f"A{k + 1}", color=f"C{k}")
+    half = max(abs(positions[0]), abs(positions[-1])) * 1e3 * 1.08 or 1.0
+    ax.set_xlim(-half, half)
+    ax.axvline(0, color="0.5", linewidth=0.6)
+    ax.set_xlabel("position along the crack from its centre s [mm]")
+    ax.set_title(f"{what} harmonics", fontsize=10)
+    ax.grid(True, alpha=0.3)
+
+
+def crack_harmonics_figure(run, crack, data, a, s, positions, source):
+    """The paper's Figs. 12-13: A_k of aperture and slip along the crack."""
+    t = data["t"]
+    fig, axes = plt.subplots(1, 2, sharey=True, figsize=(11, 4.4))
+    for ax, columns, what in ((axes[0], a, "aperture"), (axes[1], s, "slip")):
+        draw_pair_harmonics(ax, positions, pair_harmonics(run, t, data, columns), what)
+    axes[0].set_ylabel("amplitude at k f [um]")
+    legend_outside(axes[1])
+    fig.suptitle(f"{run.title}: {crack_title(crack)} (positions: {source or 'pair number'})",
+                 fontsize=10)
+    fig.tight_layout()
+    return run.save(fig, f"crack_{crack}_harmonics.png")
 
 
 def snapshots(run):

@@ -18,7 +18,11 @@ class BadFile(Exception):
 
     def __init__(self, path, message, line=None, column=None):
         where = "".join(f":{n}" for n in (line, column) if n)
-        super().__init__(f"{path}{where}: {message}")
+        super().__init__(path, message, line, column)  # so that it pickles (report_pool)
+        self.text = f"{path}{where}: {message}"
+
+    def __str__(self):
+        return self.text
 
 
 def clip(value):
@@ -228,9 +232,15 @@ def setting(path, table, keys, kind, default=None):
 
 
 def note_skip(notes, folder, message):
-    """Says on stderr, and later in index.html, what the report leaves out."""
-    print(f"fdem report: {folder}: {message}", file=sys.stderr)
-    notes.append(message)
+    """Notes what the report leaves out, for stderr and index.html (said
+    once, by the main process, when the figures are drawn: say_skipped)."""
+    if message not in notes:
+        notes.append(message)
+
+
+def say_skipped(folder, notes):
+    for message in notes:
+        print(f"fdem report: {folder}: {message}", file=sys.stderr)
 
 
 def data_array(path, piece, where, kind):

@@ -12,10 +12,9 @@ import matplotlib.pyplot as plt
 
 from report_files import (AMPLITUDE_ROWS, BadFile, COUNT, line_columns, list_folder, POINT,
                           POINTS, read_csv, TABLE, TABLES, TEXT)
-from report_figures import Windowed
+from report_figures import Windowed, ZOOM_PERIODS, zoom_span
 
 COMPONENTS = {"x": "v_x", "y": "v_y", "normal": "v_n"}
-ZOOM_PERIODS = 5  # the B-scan's second panel: the last periods of the analysis window
 
 
 class SensorLine:
@@ -84,17 +83,6 @@ def sensor_line_figures(run):
     return figures
 
 
-def zoom_span(run, t):
-    """(t0, t1) [s] of the last ZOOM_PERIODS periods of the analysis window
-    (of the record where the window is not finite), or None when the record
-    is not much longer than that."""
-    if not run.fundamental or len(t) < 2:
-        return None
-    end = min(run.window[1], t[-1]) if math.isfinite(run.window[1]) else t[-1]
-    start = end - ZOOM_PERIODS / run.fundamental
-    return (start, end) if start > t[0] + (t[-1] - t[0]) / 4 else None
-
-
 def draw_bscan(ax, t, values, along, title):
     """One panel: values (rows: times, columns: points) as an image, time
     across, position up, on a colour scale symmetric about 0."""
@@ -133,7 +121,7 @@ def bscan_figure(run, line):
         fig.colorbar(image, ax=axes[1, 0], label=f"{COMPONENTS.get(line.component, '')} [m/s]")
     for ax in axes[:, 0]:
         ax.set_ylabel(position, fontsize=8)
-    fig.suptitle(f"{run.name}: sensor line {line.name}, B-scan of {line.label()}")
+    fig.suptitle(f"{run.title}: sensor line {line.name}, B-scan of {line.label()}")
     fig.tight_layout()
     return run.save(fig, f"line_{line.name}_bscan.png")
 
@@ -174,7 +162,7 @@ def harmonics_figure(run, line):
     if len(axes) > 1:
         axes[1].set_ylabel("ratio to A1")
         axes[1].set_title("harmonic ratios", fontsize=10)
-    fig.suptitle(f"{run.name}: sensor line {line.name}, harmonics of {line.label()} "
+    fig.suptitle(f"{run.title}: sensor line {line.name}, harmonics of {line.label()} "
                  f"({run.taper} window, {source})")
     fig.tight_layout()
     return run.save(fig, f"line_{line.name}_harmonics.png")

@@ -1,0 +1,169 @@
+"""The model's geometry as fdem report draws it (the paper's Fig. 3): the
+plate, its mesh where the folder has a VTU file, the cracks with their monitor
+pairs, the sensors and the driven boundary; and the positions of the monitor
+pairs along a crack, from summary.json or else from the case."""
+import math
+import os
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from report_files import list_folder, NUMBER, POINT, POSITIVE, read_vtu, TABLES, TEXT
+from report_style import crack_title, sensor_title
+
+MM = 1e3  # m -> mm
+PAIRS = ("an array of {s, x, y} [m]",
+         lambda v: isinstance(v, list) and all(
+             isinstance(p, dict) and all(isinstance(p.get(k), (int, float)) and
+                                         not isinstance(p.get(k), bool) for k in "sxy")
+             for p in v))
+
+
+class CrackPlacement:
+    """A crack of the case: centre [m], length [m], angle [degree], tip
+    taper [m] and aperture [m] (None where the case does not give it)."""
+
+    def __init__(self, run, index):
+        get = lambda key, kind: run.from_case(("geometry", "cracks", index, key), kind)
+        self.name = get("name", TEXT) or ""
+        self.center = get("center", POINT)
+        self.length = get("length", POSITIVE)
+        self.angle = get("angle", NUMBER) or 0.0
+        self.tip_taper = get("tip_taper", NUMBER) or 0.0
+        self.aperture = get("aperture", NUMBER)
+        self.enabled = run.case["geometry"]["cracks"][index].get("enabled") is not False
+        a = math.radians(self.angle)
+        self.tangent = np.array([math.cos(a), math.sin(a)])
+
+    def placed(self):
+        return self.center is not None and self.length is not None
+
+
+def placements(run):
+    """The cracks of case.resolved.toml, in the case's order."""
+    return [CrackPlacement(run, i)
+            for i, _ in enumerate(run.from_case(("geometry", "cracks"), TABLES, []))]
+
+
+def pair_positions(run, crack, count):
+    """(s, x, y) [m] of the `count` monitor pairs of `crack` in pair order,
+    s the signed position along the crack from its centre (positive along its
+    tangent), and the source said on the page: summary.json's
+    cracks.<C>.pairs, else the case (the centres of `count` equal intervals
+    of the crack's uniform-aperture part, as src/fdem/probe/crack_monitor.cpp
+    places them), else None."""
+    pairs = run.from_summary(("cracks", crack, "pairs"), PAIRS)
+    if pairs is not None and len(pairs) == count:
+        return (np.array([[p[k] for p in pairs] for k in "sxy"], float),
+                "summary.json cracks.%s.pairs" % crack)
+    place = next((c for c in placements(run) if c.name == crack and c.placed()), None)
+    if place is None or count < 1:
+        return None, None
+    begin = -place.length / 2 + place.tip_taper
+    span = place.length - 2 * place.tip_taper
+    s = begin + (np.arange(count) + 0.5) * span / count
+    x, y = (np.array(place.center)[:, None] + np.outer(place.tangent, s))
+    return (np.array([s, x, y]),
+            "case.resolved.toml (centre, length, angle, tip_taper, monitors.crack_pairs)")
+
+
+def mesh_file(run):
+    """A VTU file of the run folder (mesh.vtu, else the first snapshot), or None."""
+    if os.path.exists(run.path("mesh.vtu")):
+        return run.path("mesh.vtu")
+    folder = run.path("fields")
+    if os.path.isdir(folder):
+        vtus = sorted(f for f in list_folder(folder) if f.endswith(".vtu"))
+        if vtus:
+            return os.path.join(folder, vtus[0])
+    return None
+
+
+def draw_plate(ax, run):
+    """The plate's outline, its mesh (from a VTU file) and the driven
+    boundary; returns what the mesh was drawn from."""
+    width = run.from_case(("geometry", "width"), POSITIVE)
+    height = run.from_case(("geometry", "height"), POSITIVE)
+    vtu = mesh_file(run)
+    if vtu is not None:
+        points, cells = read_vtu(vtu)[:2]
+        ax.triplot(points[:, 0] * MM, points[:, 1] * MM, cells, color="0.75", linewidth=0.25)
+        source = f"mesh: {os.path.relpath(vtu, run.folder)}"
+    else:
+        source = "mesh not drawn: no mesh.vtu or fields/*.vtu in the run folder"
+    if width and height:
+        ax.plot(np.array([0, width, width, 0, 0]) * MM, np.array([0, 0, height, height, 0]) * MM,
+                color="k", linewidth=1)
+        edges = {"bottom": ([0, width], [0, 0]), "top": ([0, width], [height, height]),
+                 "left": ([0, 0], [0, height]), "right": ([width, width], [0, height])}
+        for i, _ in enumerate(run.from_case(("excitation",), TABLES, [])):
+            edge = edges.get(run.from_case(("excitation", i, "boundary"), TEXT))
+            if edge:
+                ax.plot(np.array(edge[0]) * MM, np.array(edge[1]) * MM, color="C1", linewidth=4,
+                        solid_capstyle="butt", label="driven boundary", zorder=3)
+    return source
+
+
+def geometry_figure(run):
+    """Fig. 3: the plate with its mesh, cracks, monitor pairs and sensors, and
+    beside it each crack's aperture along it (the chamfered tips)."""
+    if not run.case:
+        return None, ""
+    cracks = [c for c in placements(run) if c.placed()]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 6.2), gridspec_kw={"width_ratios": [1, 1.3]})
+    ax = axes[0]
+    source = draw_plate(ax, run)
+    pair_source = ""
+    for c in cracks:
+        ends = np.array(c.center)[:, None] + np.outer(c.tangent, [-c.length / 2, c.length / 2])
+        ax.plot(ends[0] * MM, ends[1] * MM, color="C3" if c.enabled else "0.5", linewidth=2,
+                linestyle="-" if c.enabled else "--",
+                label=crack_title(c.name) + ("" if c.enabled else " (disabled)"))
+        xyz, source_of_pairs = pair_positions(run, c.name, run.crack_pairs or 0)
+        if c.enabled and xyz is not None:
+            pair_source, (s, x, y) = source_of_pairs, xyz
+            ax.plot(x * MM, y * MM, "o", color="k", markersize=2.5,
+                    label=f"{run.crack_pairs} monitor pairs")
+    for i, _ in enumerate(run.from_case(("sensors",), TABLES, [])):
+        p = run.from_case(("sensors", i, "position"), POINT)
+        if p is not None:
+            ax.plot(p[0] * MM, p[1] * MM, "*", color="C2", markersize=12, zorder=4,
+                    label=sensor_title(run.from_case(("sensors", i, "name"), TEXT, "")))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(source, fontsize=8)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
+    draw_apertures(axes[1], run, cracks)
+    fig.suptitle(f"{run.title}: geometry")
+    fig.subplots_adjust(left=0.07, right=0.97, wspace=0.75, top=0.9, bottom=0.1)
+    return run.save(fig, "geometry.png"), pair_source
+
+
+def draw_apertures(ax, run, cracks):
+    """The reference aperture of each crack along it: uniform, falling
+    linearly to 0 over tip_taper at each tip (src/fdem/mesh/crack_aperture.cpp),
+    with the monitor pairs' positions."""
+    shown = False
+    for i, c in enumerate(cracks):
+        if c.aperture is None or not c.enabled:
+            continue
+        half = c.length / 2
+        s = np.array([-half, -half + c.tip_taper, half - c.tip_taper, half])
+        ax.plot(s * MM, np.array([0, c.aperture, c.aperture, 0]) * 1e6, color=f"C{i}",
+                label=crack_title(c.name))
+        xyz, _ = pair_positions(run, c.name, run.crack_pairs or 0)
+        if xyz is not None:
+            ax.plot(xyz[0] * MM, np.full(xyz.shape[1], c.aperture * 1e6), "o", color="k", markersize=3)
+        shown = True
+    if not shown:
+        ax.axis("off")
+        return
+    ax.set_xlabel("position along the crack from its centre s [mm]")
+    ax.set_ylabel("reference aperture a [um]")
+    ax.set_title("aperture along the crack (dots: monitor pairs)", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
