@@ -89,6 +89,14 @@ def zoom_span(run, t):
     return (start, end) if start > t[0] + (t[-1] - t[0]) / 4 else None
 
 
+def margins(fig, left=0.9, right=0.25, top=0.75, bottom=0.55, hspace=0.35, wspace=0.3):
+    """Fixed margins [inch] around the axes: tight_layout measures every tick
+    label first, a quarter of a figure's time."""
+    w, h = fig.get_size_inches()
+    fig.subplots_adjust(left=left / w, right=1 - right / w, top=1 - top / h, bottom=bottom / h,
+                        hspace=hspace, wspace=wspace)
+
+
 def shade_window(ax, run):
     if all(math.isfinite(t) for t in run.window):
         ax.axvspan(run.window[0] * 1e3, run.window[1] * 1e3, color="0.9", label="analysis window")
@@ -179,7 +187,7 @@ def traces_figure(run):
     if zoom:
         axes[0, 1].set_title(f"the last {ZOOM_PERIODS} periods of the window", fontsize=9)
     fig.suptitle(f"{run.title}: sensor velocity v_y")
-    fig.tight_layout()
+    margins(fig, hspace=0.45)
     return run.save(fig, "traces.png")
 
 
@@ -210,7 +218,7 @@ def spectrum_figure(run, spectra):
         axes[0, 1].set_title("dB re A1; dashed: noise floor = " +
                              ", ".join(f"{x:.0f} dB" for x in floors), fontsize=9, pad=14)
     fig.suptitle(f"{run.title}: amplitude spectrum of v_y")
-    fig.tight_layout()
+    margins(fig, right=0.3, top=0.85, wspace=0.22)
     return run.save(fig, "spectrum.png")
 
 
@@ -271,7 +279,7 @@ def crack_figures(run, crack, data):
     axes[1].set_xlabel("t [ms]")
     axes[0].set_title(f"{run.title}: {crack_title(crack)}, normal and tangential contact force",
                       fontsize=10)
-    fig.tight_layout()
+    margins(fig, right=2.3, top=0.5, hspace=0.15)
     figures.append(run.save(fig, f"crack_{crack}_forces.png"))
 
     if run.fundamental:
@@ -309,7 +317,7 @@ def crack_harmonics_figure(run, crack, data, a, s, positions, source):
     legend_outside(axes[1])
     fig.suptitle(f"{run.title}: {crack_title(crack)} (positions: {source or 'pair number'})",
                  fontsize=10)
-    fig.tight_layout()
+    margins(fig, right=0.8, top=0.6, wspace=0.08)
     return run.save(fig, f"crack_{crack}_harmonics.png")
 
 

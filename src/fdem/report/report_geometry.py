@@ -82,18 +82,13 @@ def mesh_file(run):
     return None
 
 
-def draw_plate(ax, run):
-    """The plate's outline, its mesh (from a VTU file) and the driven
-    boundary; returns what the mesh was drawn from."""
+def draw_plate(ax, run, mesh):
+    """The plate's outline, its mesh (points, triangles) and the driven
+    boundary."""
     width = run.from_case(("geometry", "width"), POSITIVE)
     height = run.from_case(("geometry", "height"), POSITIVE)
-    vtu = mesh_file(run)
-    if vtu is not None:
-        points, cells = read_vtu(vtu)[:2]
-        ax.triplot(points[:, 0] * MM, points[:, 1] * MM, cells, color="0.75", linewidth=0.25)
-        source = f"mesh: {os.path.relpath(vtu, run.folder)}"
-    else:
-        source = "mesh not drawn: no mesh.vtu or fields/*.vtu in the run folder"
+    if mesh is not None:
+        ax.triplot(mesh[0][:, 0] * MM, mesh[0][:, 1] * MM, mesh[1], color="0.7", linewidth=0.25)
     if width and height:
         ax.plot(np.array([0, width, width, 0, 0]) * MM, np.array([0, 0, height, height, 0]) * MM,
                 color="k", linewidth=1)
@@ -104,7 +99,6 @@ def draw_plate(ax, run):
             if edge:
                 ax.plot(np.array(edge[0]) * MM, np.array(edge[1]) * MM, color="C1", linewidth=4,
                         solid_capstyle="butt", label="driven boundary", zorder=3)
-    return source
 
 
 def geometry_figure(run):
@@ -113,20 +107,36 @@ def geometry_figure(run):
     if not run.case:
         return None, ""
     cracks = [c for c in placements(run) if c.placed()]
-    fig, axes = plt.subplots(1, 2, figsize=(11, 6.2), gridspec_kw={"width_ratios": [1, 1.3]})
-    ax = axes[0]
-    source = draw_plate(ax, run)
+    vtu = mesh_file(run)
+    mesh = read_vtu(vtu)[:2] if vtu is not None else None
+    source = (f"mesh: {os.path.relpath(vtu, run.folder)}" if vtu is not None else
+              "mesh not drawn: no mesh.vtu or fields/*.vtu in the run folder")
+    zoom = mesh is not None and bool(cracks)
+    fig, axes = plt.subplots(1, 3 if zoom else 2, figsize=(15 if zoom else 11, 6.2),
+                             gridspec_kw={"width_ratios": [1, 1, 1.3] if zoom else [1, 1.3]})
     pair_source = ""
-    for c in cracks:
-        ends = np.array(c.center)[:, None] + np.outer(c.tangent, [-c.length / 2, c.length / 2])
-        ax.plot(ends[0] * MM, ends[1] * MM, color="C3" if c.enabled else "0.5", linewidth=2,
-                linestyle="-" if c.enabled else "--",
-                label=crack_title(c.name) + ("" if c.enabled else " (disabled)"))
-        xyz, source_of_pairs = pair_positions(run, c.name, run.crack_pairs or 0)
-        if c.enabled and xyz is not None:
-            pair_source, (s, x, y) = source_of_pairs, xyz
-            ax.plot(x * MM, y * MM, "o", color="k", markersize=2.5,
-                    label=f"{run.crack_pairs} monitor pairs")
+    for ax in axes[:2] if zoom else axes[:1]:
+        draw_plate(ax, run, mesh)
+        for c in cracks:
+            ends = np.array(c.center)[:, None] + np.outer(c.tangent,
+                                                         [-c.length / 2, c.length / 2])
+            ax.plot(ends[0] * MM, ends[1] * MM, color="C3" if c.enabled else "0.5", linewidth=2,
+                    linestyle="-" if c.enabled else "--",
+                    label=crack_title(c.name) + ("" if c.enabled else " (disabled)"))
+            xyz, source_of_pairs = pair_positions(run, c.name, run.crack_pairs or 0)
+            if c.enabled and xyz is not None:
+                pair_source = source_of_pairs
+                ax.plot(xyz[1] * MM, xyz[2] * MM, "o", color="k", markersize=2.5,
+                        label=f"{run.crack_pairs} monitor pairs")
+    if zoom:  # the paper's inset: the mesh at the crack's left tip
+        c = cracks[0]
+        tip = (np.array(c.center) - c.tangent * c.length / 2) * MM
+        axes[1].set_xlim(tip[0] - 2, tip[0] + 2)
+        axes[1].set_ylim(tip[1] - 2, tip[1] + 2)
+        axes[1].set_aspect("equal")
+        axes[1].set_title(f"the mesh at the left tip of {crack_title(c.name)}", fontsize=9)
+        axes[1].set_xlabel("x [mm]")
+    ax = axes[0]
     for i, _ in enumerate(run.from_case(("sensors",), TABLES, [])):
         p = run.from_case(("sensors", i, "position"), POINT)
         if p is not None:
@@ -137,9 +147,10 @@ def geometry_figure(run):
     ax.set_ylabel("y [mm]")
     ax.set_title(source, fontsize=8)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
-    draw_apertures(axes[1], run, cracks)
+    draw_apertures(axes[-1], run, cracks)
     fig.suptitle(f"{run.title}: geometry")
-    fig.subplots_adjust(left=0.07, right=0.97, wspace=0.75, top=0.9, bottom=0.1)
+    fig.subplots_adjust(left=0.05, right=0.97, wspace=0.75 if not zoom else 0.9, top=0.9,
+                        bottom=0.1)
     return run.save(fig, "geometry.png"), pair_source
 
 
@@ -164,6 +175,8 @@ def draw_apertures(ax, run, cracks):
         return
     ax.set_xlabel("position along the crack from its centre s [mm]")
     ax.set_ylabel("reference aperture a [um]")
-    ax.set_title("aperture along the crack (dots: monitor pairs)", fontsize=9)
+    ax.set_title("aperture along the crack (dots: monitor pairs), a = " +
+                 ", ".join(f"{c.aperture * MM:g} mm" for c in cracks if c.aperture is not None),
+                 fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)

@@ -150,13 +150,17 @@ def sweep_page(sweep, drawn, up, siblings):
     sweep.csv with units, each point linked to its report. drawn: (key,
     argument) -> the figures drawn."""
     body = ""
-    for (key, _), figures in sorted(drawn.items(), key=lambda item: ORDER.index(item[0][0])
-                                    if item[0][0] in ORDER else len(ORDER)):
+    matrix = any(key == "fig04" for key, _ in drawn)
+    order = ORDER if matrix else [k for k in ORDER if k != "spectra"] + ["spectra"]
+    for (key, _), figures in sorted(drawn.items(), key=lambda item: order.index(item[0][0])
+                                    if item[0][0] in order else len(order)):
+        caption = CAPTIONS.get(key, "") if key != "spectra" or matrix else \
+            "The first sensor's spectrum of every point, a colour each."
         for f in figures:
-            if f and key == "fields":
-                body += f  # sweep_fields_figure's own HTML
+            if f and key == "fields":  # sweep_fields_figure's own HTML
+                body += f"<figure>{f.strip()}<figcaption>{caption}</figcaption></figure>\n"
             elif f:
-                body += figure_html(f, CAPTIONS.get(key, ""))
+                body += figure_html(f, caption)
     labels = {os.path.basename(run.folder): label for label, _, run in sweep.points}
     measured = sweep.header.index("exit") + 1
     cells = [[link(sweep.folder, os.path.join(sweep.folder, row[0]), row[0].split("_")[0])
