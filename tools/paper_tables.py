@@ -8,8 +8,11 @@ Reads OUT/fig04_matrix, OUT/fig10_12_horizontal and OUT/fig11_13_inclined
 Markdown tables:
   - Fig. 4: A2/A1 and the contact class in every cell of the matrix;
   - amplitudes: the intact plate's sensor/drive ratio, cracked/intact ratios;
+  - Fig. 4: the sensor's beta' and acoustic beta in every cell;
   - Figs. 10 and 11: contact class, F_N max, F_T max / F_N max, the largest
-    F_T / F_N of any sample, A2/A1;
+    F_T / F_N of any sample, A2/A1; then over the analysis window only: the
+    contact duty cycle, the mean aperture, F_T/F_N (largest, and the ratio of
+    the sums), beta' and beta;
   - Fig. 13: the harmonic content (A2 + A3 + ...) of aperture and slip on the
     left and right halves of the inclined crack (pairs ordered along the
     crack's tangent, from its left tip);
@@ -60,7 +63,7 @@ def fmt(x):
 
 def fig04(out):
     sweep = os.path.join(out, "fig04_matrix")
-    cells, intact = {}, {}
+    cells, intact, measures = {}, {}, {}
     for row in points(sweep):
         s = summary(sweep, row["point"])
         h = harmonics(s)
@@ -68,6 +71,7 @@ def fig04(out):
         crack = s.get("cracks", {}).get("crack")
         label = "intact" if crack is None else f"a = {float(row['geometry.cracks.0.aperture']) * 1e3:g} mm"
         cells[(label, ad)] = (h[1] / h[0], crack["contact"] if crack else "-", h[0], drive(row))
+        measures[(label, ad)] = s["sensors"]["sensor"]["vy"]
         if crack is None:
             intact[ad] = h[0]
     drives = sorted({ad for _, ad in cells}, key=float)
@@ -79,6 +83,14 @@ def fig04(out):
     for label in labels:
         print(f"| {label} | " + " | ".join(
             f"{fmt(cells[(label, ad)][0])} ({cells[(label, ad)][1]})" for ad in drives) + " |")
+    print("\nFig. 4 matrix: the sensor's measures, beta' = A2/A1^2 [s/m] and the acoustic "
+          "beta = 8 U2 / (k^2 x U1^2)\n")
+    print("| | " + " | ".join(f"A_d = {float(ad) * 1e3:g} mm" for ad in drives) + " |")
+    print("|---|" + "---|" * len(drives))
+    for label in labels:
+        print(f"| {label} | " + " | ".join(
+            f"{fmt(measures[(label, ad)]['beta_prime'])}, {fmt(measures[(label, ad)]['beta'])}"
+            for ad in drives) + " |")
     print("\nAmplitudes: sensor A1 / drive A_v, and cracked / intact A1\n")
     print("| | " + " | ".join(f"A_d = {float(ad) * 1e3:g} mm" for ad in drives) + " |")
     print("|---|" + "---|" * len(drives))
@@ -104,8 +116,25 @@ def fig10_11(out, folder, title):
         print(f"| {float(row['excitation.0.displacement_amplitude']) * 1e3:g} | {c['contact']} | "
               f"{fmt(c['FN_max'])} | {fmt(ratio)} | {fmt(worst_sample_ratio(sweep, row['point']))} | "
               f"{fmt(h[1] / h[0])} |")
+    print(f"\n{title}, over the analysis window only\n")
+    print("| A_d [mm] | contact duty cycle | mean aperture [nm] | F_T/F_N max | "
+          "sum F_T / sum F_N | beta' [s/m] | beta |")
+    print("|---|---|---|---|---|---|---|")
+    for row in rows:
+        s = summary(sweep, row["point"])
+        c = s["cracks"]["crack"]
+        vy = s["sensors"]["sensor"]["vy"]
+        print(f"| {float(row['excitation.0.displacement_amplitude']) * 1e3:g} | "
+              f"{fmt(c['contact_duty_cycle'])} | {fmt(c['mean_aperture'] * 1e9)} | "
+              f"{fmt_or_dash(c['FT_over_FN_window_max'])} | "
+              f"{fmt_or_dash(c['FT_over_FN_window_integral'])} | "
+              f"{fmt(vy['beta_prime'])} | {fmt(vy['beta'])} |")
     print()
     return sweep, rows
+
+
+def fmt_or_dash(x):
+    return "-" if x is None else fmt(x)
 
 
 def halves(per_pair):

@@ -113,7 +113,7 @@ TEST(CaseReader, FillsDefaults) {
   expected.base_dir = ".";
   expected.time.duration = 1e-3;
   expected.excitation.emplace_back().strain = 1e-6;
-  expected.analysis.window = {0.0, 1e-3};  // the whole run
+  expected.analysis.window = {0.5e-3, 1e-3};  // the last 50 whole periods: the second half
   expected.analysis.fundamental = 100e3;   // the excitation's frequency
   expect_same(c, expected);
   EXPECT_FALSE(c.time.dt.has_value());
@@ -137,12 +137,15 @@ TEST(CaseReader, AnalysisDefaultsFollowTheRunAndTheDrive) {
   std::string resolved;
   const Case c = parse(minimal + "[[excitation]]\nstrain = 1e-6\nfrequency = 50e3\n",
                        {"time.duration=2e-3"}, &resolved);
-  EXPECT_EQ(c.analysis.window, (std::array<double, 2>{0.0, 2e-3}));
+  // The window: the second half of the 2 ms run, 50 whole periods of 50 kHz
+  // (default_analysis_window); the Hann taper.
+  EXPECT_EQ(c.analysis.window, (std::array<double, 2>{1e-3, 2e-3}));
+  EXPECT_TRUE(c.analysis.window_default);
   EXPECT_EQ(c.analysis.fundamental, 50e3);
   EXPECT_EQ(c.analysis.harmonics, 5);
-  EXPECT_EQ(c.analysis.taper, "rectangular");
+  EXPECT_EQ(c.analysis.taper, "hann");
   EXPECT_NE(resolved.find("[analysis]\nfundamental = 50000.0\nharmonics = 5\n"
-                          "taper = \"rectangular\"\nwindow = [0.0, 0.002]"),
+                          "taper = \"hann\"\nwindow = [0.001, 0.002]"),
             std::string::npos)
       << resolved;
   // No excitation: no fundamental (spectra, no harmonics), and none resolved.
@@ -156,7 +159,9 @@ fundamental = 1e5
 harmonics = 3
 taper = "hann"
 )");
-  EXPECT_EQ(fields(given.analysis), fields(AnalysisSpec{{2e-4, 6e-4}, 1e5, 3, "hann"}));
+  EXPECT_EQ(fields(given.analysis),
+            fields(AnalysisSpec{{2e-4, 6e-4}, false, 1e5, 3, "hann", std::nullopt}));
+  EXPECT_FALSE(given.analysis.window_default);
 }
 
 TEST(CaseReader, CrackDefaultsAreThePapersHorizontalCrack) {

@@ -351,5 +351,19 @@ TEST(NonlinearityMeasures, AbsentOrOutOfRangeAreEmptyOrNaN) {
   EXPECT_TRUE(std::isnan(nonlinearity_measures(z, 100e3, z.harmonics(100e3, 2), {}).beta_prime));
 }
 
+// beta from velocity amplitudes: a displacement field with the second
+// harmonic of the 1D second-order solution, U_2 = beta k^2 x U_1^2 / 8
+// (Jhang 2009), seen as velocities V_n = 2 pi n f U_n, gives back beta to
+// round-off (1e-12). The acoustic values of a 2 km/s solid: k = 310 /m,
+// x = 30 mm, U_1 = 1 nm, beta = 5.
+TEST(NonlinearityMeasures, AcousticBetaInvertsTheSecondOrderSolution) {
+  const double beta = 5.0, k = 310.0, x = 30e-3, u1 = 1e-9, f = 100e3;
+  const double omega = 2 * std::numbers::pi * f;
+  const double u2 = beta * k * k * x * u1 * u1 / 8.0;
+  EXPECT_NEAR(acoustic_beta(omega * u1, 2 * omega * u2, f, k, x), beta, 1e-12 * beta);
+  EXPECT_TRUE(std::isnan(acoustic_beta(0.0, 1.0, f, k, x)));
+  EXPECT_TRUE(std::isnan(acoustic_beta(1.0, 1.0, f, k, 0.0)));
+}
+
 }  // namespace
 }  // namespace fdem

@@ -146,13 +146,15 @@ struct SensorLineSpec {
 /// `[analysis]`: the spectrum window and the harmonics (SPEC 3.2, 3.3).
 struct AnalysisSpec {
   /// [t0, t1] [s], 0 <= t0 < t1 <= time.duration; the samples with
-  /// t0 <= t < t1 are analysed. The reader fills [0, time.duration] when absent.
+  /// t0 <= t < t1 are analysed. The reader fills default_analysis_window()
+  /// when absent, and sets window_default.
   std::array<double, 2> window = {0.0, 0.0};
+  bool window_default = false;  ///< the window is the reader's default
   /// f [Hz], > 0; the reader fills the first excitation's frequency when
   /// absent. Empty (no key, no excitation): spectra but no harmonics.
   std::optional<double> fundamental;
   int harmonics = 5;                  ///< n of A_1..A_n at k f, >= 1
-  std::string taper = "rectangular";  ///< "rectangular" (the paper's) or "hann"
+  std::string taper = "hann";  ///< "hann" or "rectangular" (the paper's)
   /// f_m [Hz], > 0: the sidebands f +- k f_m and the modulation index of a
   /// two-tone drive (written to case.resolved.toml only when given).
   std::optional<double> modulation_frequency;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/analysis_window.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/io/input_file.hpp"
 #include "fdem/io/toml_overrides.hpp"
@@ -175,12 +176,16 @@ MonitorSpec read_monitors(TomlReader r) {
 }
 
 /// Reads [analysis] after [time] and [[excitation]], whose values give its
-/// defaults: the window [0, duration], the first excitation's frequency.
+/// defaults: the first excitation's frequency, and the window of whole
+/// periods after the start-up (default_analysis_window).
 AnalysisSpec read_analysis(TomlReader r, const Case& c) {
   AnalysisSpec a;
-  a.window = r.numbers("window", std::array<double, 2>{0.0, c.time.duration});
   a.fundamental = c.excitation.empty() ? r.optional_number("fundamental")
                                        : r.number("fundamental", c.excitation[0].frequency);
+  const auto window = r.optional_numbers<2>("window");
+  a.window_default = !window;
+  a.window = window ? *window
+                    : r.numbers("window", default_analysis_window(c.time.duration, a.fundamental));
   a.modulation_frequency = r.optional_number("modulation_frequency");
   a.harmonics = r.integer("harmonics", a.harmonics);
   a.taper = r.string("taper", a.taper);

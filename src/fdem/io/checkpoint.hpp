@@ -8,7 +8,7 @@
 namespace fdem {
 
 /// Version of the checkpoint layout; a file of another version is refused.
-inline constexpr uint32_t kCheckpointVersion = 4;
+inline constexpr uint32_t kCheckpointVersion = 5;
 
 /// A checkpoint as read back: the case fingerprint it was written for and
 /// the state (a BinaryWriter's bytes, read with a BinaryReader).

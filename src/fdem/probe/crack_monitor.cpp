@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numeric>
 
 #include "fdem/core/error.hpp"
 
@@ -81,7 +83,7 @@ CrackMonitor::CrackMonitor(const Mesh& m, const CrackFaces& crack, int pairs, in
       tangent_(crack.tangent),
       every_(every),
       csv_(path, columns(checked_crack_pairs(crack, pairs))),
-      window_(window, every * dt, 2 * std::size_t(pairs)) {
+      window_(window, every * dt, 2 * std::size_t(pairs) + 2) {
   std::vector<double> x(2 * m.node_count());
   for (std::size_t n = 0; n < m.node_count(); ++n) {
     x[2 * n] = m.x[n];
@@ -89,7 +91,9 @@ CrackMonitor::CrackMonitor(const Mesh& m, const CrackFaces& crack, int pairs, in
   }
   const double span = crack.uniform_end - crack.uniform_begin;
   for (int i = 0; i < pairs; ++i) {
-    const auto [low, up] = face_points(crack, crack.uniform_begin + (i + 0.5) * span / pairs);
+    const double at = crack.uniform_begin + (i + 0.5) * span / pairs;
+    const auto [low, up] = face_points(crack, at);
+    positions_.push_back({at, crack.center[0] + at * tangent_[0], crack.center[1] + at * tangent_[1]});
     lower_.push_back(low);
     upper_.push_back(up);
     gap0_.push_back(difference(up, low, x.data(), normal_));
@@ -111,7 +115,6 @@ void CrackMonitor::observe(const StateView& sim) {
     row_.push_back(gap0_[i] + difference(upper_[i], lower_[i], u, normal_));
   }
   for (std::size_t i = 0; i < n; ++i) row_.push_back(difference(upper_[i], lower_[i], u, tangent_));
-  window_.add(row_[0], std::span(row_).subspan(1, 2 * n));
   double fx = 0, fy = 0;
   if (const ContactFields* c = sim.contact()) {
     const auto& f = c->node_force();
@@ -124,6 +127,7 @@ void CrackMonitor::observe(const StateView& sim) {
   const double ft = std::abs(fx * tangent_[0] + fy * tangent_[1]);
   row_.push_back(fn);
   row_.push_back(ft);
+  window_.add(row_[0], std::span(row_).subspan(1, 2 * n + 2));
   csv_.row(row_);
   fn_max_ = std::max(fn_max_, fn);
   ft_max_ = std::max(ft_max_, ft);
@@ -139,6 +143,35 @@ std::vector<double> CrackMonitor::contact_fraction() const {
     f.push_back(samples ? double(touching) / double(samples) : 0.0);
   }
   return f;
+}
+
+CrackMonitor::WindowMeasures CrackMonitor::window_measures() const {
+  WindowMeasures m;
+  const std::size_t n = lower_.size(), samples = window_.times().size();
+  if (samples == 0) return m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = window_.channel(i);
+    m.pair_mean_aperture.push_back(std::accumulate(a.begin(), a.end(), 0.0) / double(samples));
+  }
+  m.mean_aperture = std::accumulate(m.pair_mean_aperture.begin(), m.pair_mean_aperture.end(), 0.0) /
+                    double(n);
+  const auto& fn = window_.channel(2 * n);
+  const auto& ft = window_.channel(2 * n + 1);
+  double fn_sum = 0, ft_sum = 0, ratio_max = 0;
+  std::size_t touching = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    fn_sum += fn[k];
+    ft_sum += ft[k];
+    if (fn[k] > 0) {
+      ++touching;
+      ratio_max = std::max(ratio_max, ft[k] / fn[k]);
+    }
+  }
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  m.contact_duty_cycle = double(touching) / double(samples);
+  m.ft_over_fn_max = touching ? ratio_max : kNaN;
+  m.ft_over_fn_integral = fn_sum > 0 ? ft_sum / fn_sum : kNaN;
+  return m;
 }
 
 std::string CrackMonitor::contact_extent() const {

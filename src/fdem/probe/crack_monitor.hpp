@@ -32,8 +32,8 @@ int checked_crack_pairs(const CrackFaces& crack, int pairs);
 ///   a_i = (p_up - p_low) . n,
 ///   s_i = [(p_up - p_low) - (P_up - P_low)] . t,
 ///   FN = |F . n|, FT = |F . t|, F the contact force the upper face receives.
-/// The a_i and s_i samples inside `analysis.window` are also kept in memory
-/// for the spectra.
+/// The a_i, s_i, FN and FT samples inside `analysis.window` are also kept
+/// in memory for the spectra and the window measures.
 class CrackMonitor : public StepObserver {
  public:
   /// Places the pairs; throws InputError for pairs that
@@ -61,9 +61,33 @@ class CrackMonitor : public StepObserver {
   std::string contact_extent() const;
   /// Monitor pairs N.
   std::size_t pair_count() const { return lower_.size(); }
+  /// Per pair, its reference position {s, x, y} [m]: s the signed distance
+  /// from the crack's centre along its tangent, (x, y) = centre + s t on the
+  /// crack's centre line.
+  const std::vector<std::array<double, 3>>& pair_positions() const { return positions_; }
+  /// The crack's unit tangent t (the sense of s and of the slip) and unit
+  /// normal n, from the lower to the upper face.
+  const std::array<double, 2>& tangent() const { return tangent_; }
+  const std::array<double, 2>& normal() const { return normal_; }
   /// The samples inside the window: channels 0..N-1 are a_1..a_N, channels
-  /// N..2N-1 are s_1..s_N [m].
+  /// N..2N-1 are s_1..s_N [m], channels 2N and 2N+1 are FN and FT [N/m].
   const WindowRecord& window() const { return window_; }
+
+  /// What the crack does over the analysis window (its samples only).
+  struct WindowMeasures {
+    /// Mean of a_i over the samples and the pairs, the crack's mean
+    /// dilatation [m]; per pair, the mean of a_i [m].
+    double mean_aperture = 0;
+    std::vector<double> pair_mean_aperture;
+    /// Fraction of the samples with FN > 0: the faces carry a contact force
+    /// (the contact duty cycle over the window).
+    double contact_duty_cycle = 0;
+    /// Largest FT / FN over the samples with FN > 0, and the ratio of the
+    /// window integrals sum FT / sum FN (uniform samples: the integrals'
+    /// ratio); NaN when FN is 0 throughout.
+    double ft_over_fn_max = 0, ft_over_fn_integral = 0;
+  };
+  WindowMeasures window_measures() const;
   /// Writes the maxima, the window samples and the length of the CSV file
   /// (checkpoints).
   void save(BinaryWriter& out);
@@ -76,6 +100,7 @@ class CrackMonitor : public StepObserver {
   std::array<double, 2> normal_, tangent_;
   std::vector<FacePoint> lower_, upper_;
   std::vector<double> gap0_;         ///< (P_up - P_low) . n per pair [m]
+  std::vector<std::array<double, 3>> positions_;  ///< {s, x, y} per pair [m]
   std::vector<int32_t> face_nodes_;  ///< upper-face nodes that are not shared tips
   int every_;
   CsvWriter csv_;

@@ -27,6 +27,7 @@ SensorRecorder::SensorRecorder(const Mesh& mesh, const std::vector<SensorPlaceme
                                const std::string& path)
     : sensors_(locate_all(mesh, sensors)),
       peak_vy_(sensors_.size(), 0.0),
+      peak_vx_(sensors_.size(), 0.0),
       csv_(path, columns(sensors_)) {
   for (const auto& s : sensors_)
     windows_.emplace_back(window, s.every * dt, 2);
@@ -48,6 +49,7 @@ void SensorRecorder::observe(const StateView& sim) {
     const double vx = 0.5 * (a[0] + b[0]), vy = 0.5 * (a[1] + b[1]);
     row_.insert(row_.end(), {disp[0], disp[1], vx, vy});
     peak_vy_[i] = std::max(peak_vy_[i], std::abs(vy));
+    peak_vx_[i] = std::max(peak_vx_[i], std::abs(vx));
     if (n % std::size_t(sensors_[i].every) == 0) windows_[i].add(row_[0], std::array{vx, vy});
   }
   csv_.row(row_);
@@ -55,12 +57,14 @@ void SensorRecorder::observe(const StateView& sim) {
 
 void SensorRecorder::save(BinaryWriter& out) {
   out.put(peak_vy_);
+  out.put(peak_vx_);
   for (const auto& w : windows_) w.save(out);
   csv_.save(out);
 }
 
 void SensorRecorder::load(BinaryReader& in) {
   in.get(peak_vy_, sensors_.size(), "sensor peaks");
+  in.get(peak_vx_, sensors_.size(), "sensor peaks");
   for (auto& w : windows_) w.load(in);
   csv_.load(in);
 }

@@ -28,6 +28,8 @@ class SensorRecorder : public StepObserver {
   CsvWriter& csv() { return csv_; }
   /// Largest |v_y| seen so far at sensor i [m/s].
   double peak_vy(std::size_t i) const { return peak_vy_[i]; }
+  /// Largest |v_x| seen so far at sensor i [m/s].
+  double peak_vx(std::size_t i) const { return peak_vx_[i]; }
   const std::vector<SensorPoint>& sensors() const { return sensors_; }
   /// Sensor i's samples inside the window: channel 0 is v_x, 1 is v_y [m/s].
   const WindowRecord& window(std::size_t i) const { return windows_[i]; }
@@ -40,7 +42,7 @@ class SensorRecorder : public StepObserver {
 
  private:
   std::vector<SensorPoint> sensors_;
-  std::vector<double> peak_vy_;
+  std::vector<double> peak_vy_, peak_vx_;
   std::vector<WindowRecord> windows_;
   CsvWriter csv_;
   std::vector<double> row_;

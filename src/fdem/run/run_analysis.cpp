@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <numeric>
 #include <span>
 
 #include "fdem/core/error.hpp"
+#include "fdem/io/analysis_window.hpp"
 #include "fdem/io/csv_writer.hpp"
 #include "fdem/io/toml_writer.hpp"
 #include "fdem/spectral/amplitude_spectrum.hpp"
@@ -60,6 +63,19 @@ void write_spectrum(const std::string& path, const std::vector<SensorPoint>& sen
   csv.flush();
 }
 
+/// The window peak, harmonics and measures of one component's samples.
+RunAnalysis::Component analyse_component(const AnalysisSpec& a, std::span<const double> samples,
+                                         const AmplitudeSpectrum& spectrum) {
+  RunAnalysis::Component out;
+  for (double v : samples) out.window_peak = std::max(out.window_peak, std::abs(v));
+  if (!a.fundamental) return out;
+  out.harmonics = spectrum.harmonics(*a.fundamental, a.harmonics);
+  out.ratios = harmonic_ratios(out.harmonics);
+  out.measures =
+      nonlinearity_measures(spectrum, *a.fundamental, out.harmonics, a.modulation_frequency);
+  return out;
+}
+
 }  // namespace
 
 void check_analysis(const Case& c, double dt, bool monitored) {
@@ -77,6 +93,47 @@ void check_analysis(const Case& c, double dt, bool monitored) {
                    "sensor_lines." + std::to_string(i) + ".every");
 }
 
+std::vector<std::string> analysis_notes(const Case& c, double dt) {
+  std::vector<std::string> notes;
+  const AnalysisSpec& a = c.analysis;
+  const std::string window =
+      "[" + format_toml_number(a.window[0]) + ", " + format_toml_number(a.window[1]) + "] s";
+  if (a.window_default) {
+    const long long k = default_window_periods(c.time.duration, a.fundamental);
+    if (k < 1)
+      notes.push_back("note: analysis.window not set: " + window + ", the whole run (" +
+                      (a.fundamental ? "shorter than one period" : "no fundamental") + ")");
+    else
+      notes.push_back("note: analysis.window not set: " + window + ", the last " +
+                      std::to_string(k) + " whole periods of " +
+                      format_toml_number(*a.fundamental) +
+                      " Hz (the second half of the run, rounded down to whole periods, leaves "
+                      "out the start-up)");
+    if (a.fundamental && (k < 1 || double(k) > 0.5 * c.time.duration * *a.fundamental + 1e-9))
+      notes.push_back("warning: the run is shorter than two periods: the analysis window holds "
+                      "the start-up, whose spectrum is not the steady response's");
+  }
+  const int every = !c.sensors.empty() ? c.sensors[0].every : c.monitors.every;
+  if (a.taper == "rectangular" && a.fundamental) {
+    const auto [i0, i1] = grid_window(0.0, every * dt, a.window);
+    const double periods = *a.fundamental * double(i1 - i0) * every * dt;
+    if (std::abs(periods - std::round(periods)) > 1e-6) {
+      const double leak = std::abs(std::sin(std::numbers::pi * periods)) /
+                          (std::numbers::pi * periods);
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "warning: analysis.window %s holds %lld samples, %.4f periods of %s Hz, not "
+                    "a whole number: with analysis.taper = \"rectangular\" a line at f leaks "
+                    "about %.1e of its amplitude into the harmonics; use a window of whole "
+                    "periods on the sample grid, or analysis.taper = \"hann\"",
+                    window.c_str(), i1 - i0, periods, format_toml_number(*a.fundamental).c_str(),
+                    leak);
+      notes.push_back(text);
+    }
+  }
+  return notes;
+}
+
 RunAnalysis analyse_run(const AnalysisSpec& a, const SensorRecorder& sensors,
                         const std::vector<std::unique_ptr<CrackMonitor>>& monitors,
                         const std::string& spectrum_path) {
@@ -90,13 +147,8 @@ RunAnalysis analyse_run(const AnalysisSpec& a, const SensorRecorder& sensors,
     vy.emplace_back(in_range(w, 1, s), s.dt, taper);
     RunAnalysis::Sensor& out = r.sensors.emplace_back();
     out.name = sensors.sensors()[i].name;
-    for (double v : in_range(w, 1, s)) out.window_peak = std::max(out.window_peak, std::abs(v));
-    if (a.fundamental) {
-      out.harmonics = vy.back().harmonics(*a.fundamental, a.harmonics);
-      out.ratios = harmonic_ratios(out.harmonics);
-      out.measures = nonlinearity_measures(vy.back(), *a.fundamental, out.harmonics,
-                                           a.modulation_frequency);
-    }
+    out.vy = analyse_component(a, in_range(w, 1, s), vy.back());
+    out.vx = analyse_component(a, in_range(w, 0, s), vx.back());
     r.sensor_samples = s.count;
   }
   if (!vy.empty()) write_spectrum(spectrum_path, sensors.sensors(), vy, vx);
@@ -115,8 +167,13 @@ RunAnalysis analyse_run(const AnalysisSpec& a, const SensorRecorder& sensors,
       const double mean = std::accumulate(x.begin(), x.end(), 0.0) / double(x.size());
       signal.assign(x.begin(), x.end());
       for (double& v : signal) v -= mean;
-      (c < pairs ? out.aperture_harmonics : out.slip_harmonics)
-          .push_back(AmplitudeSpectrum(signal, s.dt, taper).harmonics(*a.fundamental, a.harmonics));
+      const AmplitudeSpectrum spectrum(signal, s.dt, taper);
+      const auto& h = (c < pairs ? out.aperture_harmonics : out.slip_harmonics)
+                          .emplace_back(spectrum.harmonics(*a.fundamental, a.harmonics));
+      NonlinearityMeasures& m = (c < pairs ? out.aperture_measures : out.slip_measures)
+                                    .emplace_back(nonlinearity_measures(
+                                        spectrum, *a.fundamental, h, a.modulation_frequency));
+      m.dc = mean;
     }
   }
   return r;

@@ -25,20 +25,41 @@ namespace fdem {
 ///  - likewise for each sensor line's sampling, sensor_lines.i.every.
 void check_analysis(const Case& c, double dt, bool monitored);
 
+/// What a run of time step dt [s] says of its analysis before the first
+/// step, one line each (run_case prints them to stderr):
+///  - "note: analysis.window not set: ..." with the window and the rule
+///    of default_analysis_window, and a warning when that window holds the
+///    start-up (a run shorter than two periods);
+///  - "warning: analysis.window holds P periods ..." when the taper is
+///    rectangular and the window's samples of the first sensor (or of the
+///    monitors, without sensors) span P = f N dt_s periods, P not within
+///    1e-6 of a whole number: the rectangular taper then leaks a line at f
+///    into k f by about |sin(pi P)| / (pi P) of its amplitude (the
+///    Dirichlet kernel at P bins from its centre, Harris 1978), which a
+///    linear response would show as harmonics.
+std::vector<std::string> analysis_notes(const Case& c, double dt);
+
 /// The harmonic amplitudes of a run; empty vectors without a fundamental.
 struct RunAnalysis {
+  /// One velocity component of a sensor over the window.
+  struct Component {
+    double window_peak = 0;         ///< max |v| inside the window [m/s]
+    std::vector<double> harmonics;  ///< A_1..A_n [m/s]
+    std::vector<double> ratios;     ///< A_k / A_1, k = 1..n
+    NonlinearityMeasures measures;  ///< with a fundamental
+  };
   struct Sensor {
     std::string name;
-    double window_peak = 0;         ///< max |v_y| inside the window [m/s]
-    std::vector<double> harmonics;  ///< A_1..A_n of v_y [m/s]
-    std::vector<double> ratios;     ///< A_k / A_1, k = 1..n
-    NonlinearityMeasures measures;  ///< of v_y, with a fundamental
+    Component vy, vx;
   };
   struct Crack {
     std::string name;
     /// Per monitor pair: A_1..A_n of a_i(t) - mean(a_i) and of
     /// s_i(t) - mean(s_i) [m].
     std::vector<std::vector<double>> aperture_harmonics, slip_harmonics;
+    /// Per monitor pair, the measures of the same signals, with `dc` the
+    /// mean of a_i or s_i itself (the signal's mean before it is removed).
+    std::vector<NonlinearityMeasures> aperture_measures, slip_measures;
   };
   struct Line {
     std::string name;

@@ -68,6 +68,8 @@ void prepare(const Case& c, const RunOptions& o, RunState& r) {
   r.fields = std::move(probes.fields);
   r.lines = std::move(probes.lines);
   check_analysis(c, sim.dt(), !r.monitors.empty());
+  for (const std::string& note : analysis_notes(c, sim.dt()))
+    if (!o.quiet || note.starts_with("warning")) std::fprintf(stderr, "fdem: %s\n", note.c_str());
   // The pre-stress last, after every quicker check: a resumed run has its
   // state, and the record, in the checkpoint.
   if (!resume) {

@@ -6,6 +6,7 @@
 
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/model/model_builder.hpp"
+#include "fdem/model/plane_wave_path.hpp"
 
 namespace fdem {
 
@@ -40,6 +41,85 @@ Json sensor_lines_summary(const Case& c, const RunState& r) {
     lines[l.name()] = line;
   }
   return lines;
+}
+
+/// The measures of one signal (NonlinearityMeasures), added to `out`.
+void add_measures(Json& out, const NonlinearityMeasures& m) {
+  out["beta_prime"] = m.beta_prime;
+  out["dc"] = m.dc;
+  out["subharmonic"] = m.subharmonic;
+  out["subharmonic_ratio"] = m.subharmonic_ratio;
+  if (m.modulation_index) {
+    out["sidebands"] = {{"lower", m.sidebands_lower}, {"upper", m.sidebands_upper}};
+    out["modulation_index"] = *m.modulation_index;
+  }
+}
+
+/// `sensors.<S>.<q>` for component q of sensor i: the peak, and after a
+/// complete run the window peak, the harmonics and the measures; beta with
+/// its wavenumber and distance where the drive sends a plane P wave along q.
+Json component_summary(const Case& c, std::size_t i, char q, double peak,
+                       const RunAnalysis::Component* a) {
+  Json out = {{"peak", peak}};
+  if (!a) return out;
+  out["window_peak"] = a->window_peak;
+  if (!c.analysis.fundamental) return out;
+  out["harmonics"] = a->harmonics;
+  out["harmonic_ratios"] = a->ratios;
+  add_measures(out, a->measures);
+  const std::optional<PlaneWavePath> path = plane_wave_path(c, i);
+  if (path && path->component == q && a->harmonics.size() >= 2) {
+    out["beta"] = acoustic_beta(a->harmonics[0], a->harmonics[1], *c.analysis.fundamental,
+                                path->wavenumber, path->distance);
+    out["beta_wavenumber"] = path->wavenumber;
+    out["beta_distance"] = path->distance;
+  }
+  return out;
+}
+
+/// The measures of each monitor pair's signal, in pair order.
+Json pair_measures(const std::vector<NonlinearityMeasures>& pairs) {
+  Json out = Json::array();
+  for (const NonlinearityMeasures& m : pairs) {
+    Json j = Json::object();
+    add_measures(j, m);
+    out.push_back(j);
+  }
+  return out;
+}
+
+/// `cracks.<C>` of monitor m (index i): the whole-run force maxima, the
+/// pairs' positions and the window measures; after a complete run with a
+/// fundamental, the harmonics and measures of aperture and slip.
+Json crack_summary(const Case& c, const RunState& r, std::size_t i) {
+  const CrackMonitor& m = *r.monitors[i];
+  const CrackMonitor::WindowMeasures w = m.window_measures();
+  Json pairs = Json::array();
+  for (const auto& p : m.pair_positions()) pairs.push_back({{"s", p[0]}, {"x", p[1]}, {"y", p[2]}});
+  Json crack = {{"FN_max", m.fn_max()},
+                {"FT_max", m.ft_max()},
+                {"FT_over_FN_max", m.ft_over_fn_max()},
+                {"contact_fraction", m.contact_fraction()},
+                {"contact", m.contact_extent()},
+                {"tangent", m.tangent()},
+                {"normal", m.normal()},
+                {"pairs", pairs}};
+  if (r.analysis) {
+    crack["mean_aperture"] = w.mean_aperture;
+    crack["pair_mean_aperture"] = w.pair_mean_aperture;
+    crack["contact_duty_cycle"] = w.contact_duty_cycle;
+    crack["FT_over_FN_window_max"] = w.ft_over_fn_max;
+    crack["FT_over_FN_window_integral"] = w.ft_over_fn_integral;
+  }
+  if (r.analysis && c.analysis.fundamental) {
+    const RunAnalysis::Crack& a = r.analysis->cracks[i];
+    crack["aperture_harmonics"] = a.aperture_harmonics;
+    crack["slip_harmonics"] = a.slip_harmonics;
+    crack["aperture_measures"] = pair_measures(a.aperture_measures);
+    crack["slip_measures"] = pair_measures(a.slip_measures);
+  }
+  if (r.prestress) crack["prestress_pressure"] = r.prestress->pressure[i];
+  return crack;
 }
 
 }  // namespace
@@ -93,25 +173,10 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
   if (r.sensors) {
     Json s = Json::object();
     for (std::size_t i = 0; i < r.sensors->sensors().size(); ++i) {
-      Json vy = {{"peak", r.sensors->peak_vy(i)}};
-      if (r.analysis) {
-        const RunAnalysis::Sensor& a = r.analysis->sensors[i];
-        vy["window_peak"] = a.window_peak;
-        if (c.analysis.fundamental) {
-          vy["harmonics"] = a.harmonics;
-          vy["harmonic_ratios"] = a.ratios;
-          const NonlinearityMeasures& m = a.measures;
-          vy["beta_prime"] = m.beta_prime;
-          vy["dc"] = m.dc;
-          vy["subharmonic"] = m.subharmonic;
-          vy["subharmonic_ratio"] = m.subharmonic_ratio;
-          if (m.modulation_index) {
-            vy["sidebands"] = {{"lower", m.sidebands_lower}, {"upper", m.sidebands_upper}};
-            vy["modulation_index"] = *m.modulation_index;
-          }
-        }
-      }
-      s[r.sensors->sensors()[i].name] = {{"vy", vy}};
+      const RunAnalysis::Sensor* a = r.analysis ? &r.analysis->sensors[i] : nullptr;
+      s[r.sensors->sensors()[i].name] = {
+          {"vy", component_summary(c, i, 'y', r.sensors->peak_vy(i), a ? &a->vy : nullptr)},
+          {"vx", component_summary(c, i, 'x', r.sensors->peak_vx(i), a ? &a->vx : nullptr)}};
     }
     j["sensors"] = s;
   }
@@ -129,20 +194,8 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
   }
   if (!r.monitors.empty()) {
     Json cracks = Json::object();
-    for (std::size_t i = 0; i < r.monitors.size(); ++i) {
-      const CrackMonitor& m = *r.monitors[i];
-      Json crack = {{"FN_max", m.fn_max()},
-                    {"FT_max", m.ft_max()},
-                    {"FT_over_FN_max", m.ft_over_fn_max()},
-                    {"contact_fraction", m.contact_fraction()},
-                    {"contact", m.contact_extent()}};
-      if (r.analysis && c.analysis.fundamental) {
-        crack["aperture_harmonics"] = r.analysis->cracks[i].aperture_harmonics;
-        crack["slip_harmonics"] = r.analysis->cracks[i].slip_harmonics;
-      }
-      if (r.prestress) crack["prestress_pressure"] = r.prestress->pressure[i];
-      cracks[m.name()] = crack;
-    }
+    for (std::size_t i = 0; i < r.monitors.size(); ++i)
+      cracks[r.monitors[i]->name()] = crack_summary(c, r, i);
     j["cracks"] = cracks;
   }
   if (!r.lines.empty()) j["sensor_lines"] = sensor_lines_summary(c, r);

@@ -1,6 +1,7 @@
 #include "fdem/spectral/nonlinearity_measures.hpp"
 
 #include <limits>
+#include <numbers>
 
 namespace fdem {
 
@@ -16,6 +17,11 @@ double amplitude_or_nan(const AmplitudeSpectrum& s, double f) {
 double ratio(double a, double b) { return b != 0 ? a / b : kNaN; }
 
 }  // namespace
+
+double acoustic_beta(double v1, double v2, double f, double k, double x) {
+  const double omega = 2.0 * std::numbers::pi * f;
+  return ratio(4.0 * omega * v2, k * k * x * v1 * v1);
+}
 
 NonlinearityMeasures nonlinearity_measures(const AmplitudeSpectrum& spectrum, double f,
                                            std::span<const double> harmonics,

@@ -30,6 +30,18 @@ struct NonlinearityMeasures {
   std::optional<double> modulation_index;
 };
 
+/// The acoustic nonlinearity parameter beta of a plane longitudinal wave
+/// that has travelled `distance` x [m] at wavenumber k [1/m], from the
+/// velocity amplitudes V_1 = A(f) and V_2 = A(2 f) [m/s] at fundamental f
+/// [Hz]. The second-order solution of the 1D wave equation with quadratic
+/// nonlinearity grows the second harmonic of displacement as
+///   U_2 = beta k^2 x U_1^2 / 8
+/// (Jhang 2009, eq. 7; Cantrell, Proc. R. Soc. Lond. A 2004), and a
+/// harmonic of displacement U_n at n f has velocity V_n = 2 pi n f U_n, so
+///   beta = 8 U_2 / (k^2 x U_1^2) = 4 (2 pi f) V_2 / (k^2 x V_1^2).
+/// Dimensionless; NaN where V_1, k or x is 0.
+double acoustic_beta(double v1, double v2, double fundamental, double wavenumber, double distance);
+
 /// The measures of `spectrum` at fundamental f [Hz] (0 < f/2, and
 /// `harmonics` = [A_1, A_2, ...] from spectrum.harmonics(f, n >= 2)), with
 /// sidebands when `modulation` f_m [Hz] > 0 is given.
