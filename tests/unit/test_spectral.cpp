@@ -260,7 +260,7 @@ TEST(SpectrumOutput, RunWritesSpectrumAndHarmonics) {
   const auto s = nlohmann::json::parse(read(out / "summary.json"));
   EXPECT_EQ(s["analysis"]["samples"], 250);
   EXPECT_EQ(s["analysis"]["fundamental"], f0);  // the excitation's frequency
-  EXPECT_EQ(s["analysis"]["taper"], "rectangular");
+  EXPECT_EQ(s["analysis"]["taper"], "hann");  // the default (docs/case-file.md)
   const auto& vy = s["sensors"]["s"]["vy"];
   ASSERT_EQ(vy["harmonics"].size(), 4u);
   ASSERT_EQ(vy["harmonic_ratios"].size(), 4u);
