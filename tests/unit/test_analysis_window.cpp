@@ -58,7 +58,10 @@ TEST(AnalysisNotes, AnnounceTheDefaultWindowAndItsRule) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_TRUE(says(notes, "analysis.window not set: [3e-04, 6e-04] s, the last 30 whole periods"))
       << notes[0];
-  EXPECT_TRUE(says(analysis_notes(analysed_case(15e-6, "hann", true), 1e-8), "start-up"));
+  const auto short_run = analysis_notes(analysed_case(15e-6, "hann", true), 1e-8);
+  EXPECT_TRUE(says(short_run, "start-up"));
+  // Its one period is too few for the Hann taper: 2 f is in the main lobe.
+  EXPECT_TRUE(says(short_run, "holds 1 periods of 1e+05 Hz: the Hann taper")) << short_run.back();
   EXPECT_TRUE(analysis_notes(analysed_case(0.6e-3, "hann", false), 1e-8).empty());
 }
 

@@ -93,6 +93,14 @@ void check_analysis(const Case& c, double dt, bool monitored) {
                    "sensor_lines." + std::to_string(i) + ".every");
 }
 
+/// The fewest periods a Hann window should hold: its main lobe spans
+/// k -+ 2 bins (Harris 1978), and the harmonics of f are P bins apart, so a
+/// window of P >= 3 periods keeps 2 f out of the fundamental's main lobe
+/// even when the window is not whole periods.
+namespace {
+constexpr int kHannPeriods = 3;
+}  // namespace
+
 std::vector<std::string> analysis_notes(const Case& c, double dt) {
   std::vector<std::string> notes;
   const AnalysisSpec& a = c.analysis;
@@ -113,10 +121,21 @@ std::vector<std::string> analysis_notes(const Case& c, double dt) {
       notes.push_back("warning: the run is shorter than two periods: the analysis window holds "
                       "the start-up, whose spectrum is not the steady response's");
   }
+  if (!a.fundamental) return notes;
   const int every = !c.sensors.empty() ? c.sensors[0].every : c.monitors.every;
-  if (a.taper == "rectangular" && a.fundamental) {
-    const auto [i0, i1] = grid_window(0.0, every * dt, a.window);
-    const double periods = *a.fundamental * double(i1 - i0) * every * dt;
+  const auto [i0, i1] = grid_window(0.0, every * dt, a.window);
+  const double periods = *a.fundamental * double(i1 - i0) * every * dt;
+  if (a.taper == "hann" && periods < kHannPeriods) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "warning: analysis.window %s holds %.3g periods of %s Hz: the Hann taper "
+                  "spreads a line over 4 bins of 1/%.3g of f, so under %d periods the "
+                  "fundamental leaks into 2 f; lengthen the run (or the window)",
+                  window.c_str(), periods, format_toml_number(*a.fundamental).c_str(), periods,
+                  kHannPeriods);
+    notes.push_back(text);
+  }
+  if (a.taper == "rectangular") {
     if (std::abs(periods - std::round(periods)) > 1e-6) {
       const double leak = std::abs(std::sin(std::numbers::pi * periods)) /
                           (std::numbers::pi * periods);

@@ -36,7 +36,10 @@ void check_analysis(const Case& c, double dt, bool monitored);
 ///    1e-6 of a whole number: the rectangular taper then leaks a line at f
 ///    into k f by about |sin(pi P)| / (pi P) of its amplitude (the
 ///    Dirichlet kernel at P bins from its centre, Harris 1978), which a
-///    linear response would show as harmonics.
+///    linear response would show as harmonics;
+///  - "warning: ... the Hann taper ..." when the taper is Hann and the
+///    window holds fewer than 3 periods: the taper's main lobe, 4 bins wide
+///    (Harris 1978), then reaches 2 f.
 std::vector<std::string> analysis_notes(const Case& c, double dt);
 
 /// The harmonic amplitudes of a run; empty vectors without a fundamental.
