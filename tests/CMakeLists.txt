@@ -27,3 +27,12 @@ add_test(NAME Architecture.IncludeRules
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
 
 add_subdirectory(fuzz)
+
+# The VTU files read by VTK's own reader (tests/vtk/check_vtu.py); skipped,
+# with a message, where Debian's python3-vtk9 is not installed.
+add_test(NAME VtkReader.SnapshotAndMeshFiles
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk/check_vtu.py $<TARGET_FILE:fdem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_cracked.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
+set_tests_properties(VtkReader.SnapshotAndMeshFiles PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+  ENVIRONMENT "OMP_NUM_THREADS=1;FDEM_MESH_CACHE=${CMAKE_BINARY_DIR}/test_mesh_cache")

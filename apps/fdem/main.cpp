@@ -53,7 +53,7 @@ int mesh_command(const std::string& case_path, const std::vector<std::string>& o
   if (output.ends_with(".msh"))
     fdem::write_msh(mesh, output);
   else if (output.ends_with(".vtu"))
-    fdem::write_vtu(output, mesh, nullptr, {}, {});
+    fdem::write_vtu(output, mesh, fdem::mesh_tags(mesh), {});
   else
     throw fdem::InputError("-o '" + output + "': the mesh file must end in .vtu or .msh");
   std::printf("wrote %s\n", output.c_str());

@@ -9,6 +9,7 @@
 #include "fdem/core/error.hpp"
 #include "fdem/model/mesh_builder.hpp"
 #include "fdem/probe/crack_monitor.hpp"
+#include "fdem/probe/snapshot_schedule.hpp"
 #include "fdem/run/resource_limits.hpp"
 
 #include "support/expect_input_error.hpp"

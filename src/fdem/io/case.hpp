@@ -164,6 +164,15 @@ struct OutputSpec {
   /// [t0, t1] [s]: snapshots only at t0 <= t < t1 (the paper's Fig. 5 shows
   /// one cycle); the reader fills [0, time.duration] when absent.
   std::array<double, 2> fields_window = {0.0, 0.0};
+  /// Requested snapshot times [s], increasing, inside fields_window; each
+  /// written at the first step at or after it (written to
+  /// case.resolved.toml only when given). Excludes fields_every and
+  /// fields_period.
+  std::optional<std::vector<double>> fields_times;
+  /// T [s] > 0: a snapshot at fields_window[0] + k T for every k with
+  /// t < fields_window[1], each at the first step at or after it (written
+  /// only when given). Excludes fields_every and fields_times.
+  std::optional<double> fields_period;
   int energy_every = 50;  ///< steps between energy.csv rows
   double checkpoint_every = 300.0;  ///< wall time between checkpoints [s], 0 = only at the end
 };

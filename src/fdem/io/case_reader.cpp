@@ -149,6 +149,8 @@ OutputSpec read_output(TomlReader r, const Case& c) {
   OutputSpec o;
   o.fields_every = r.integer("fields_every", o.fields_every);
   o.fields_window = r.numbers("fields_window", std::array<double, 2>{0.0, c.time.duration});
+  o.fields_times = r.optional_number_list("fields_times");
+  o.fields_period = r.optional_number("fields_period");
   o.energy_every = r.integer("energy_every", o.energy_every);
   o.checkpoint_every = r.number("checkpoint_every", o.checkpoint_every);
   return o;

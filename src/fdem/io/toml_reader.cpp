@@ -170,6 +170,21 @@ std::vector<double> TomlReader::read_numbers(std::string_view key, std::size_t n
   return values;
 }
 
+std::optional<std::vector<double>> TomlReader::optional_number_list(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (!array) type_error(key, *node, "an array of numbers");
+  std::vector<double> values;
+  toml::array resolved;
+  for (const toml::node& element : *array) {
+    values.push_back(to_number(key, element));
+    resolved.push_back(values.back());
+  }
+  out_->insert_or_assign(key, std::move(resolved));
+  return values;
+}
+
 TomlReader TomlReader::table(std::string_view key) {
   const toml::node* node = find(key);
   if (node && !node->is_table()) type_error(key, *node, "a table");

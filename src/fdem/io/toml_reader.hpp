@@ -57,6 +57,9 @@ class TomlReader {
   /// An array of exactly N finite numbers, or nullopt when absent.
   template <std::size_t N>
   std::optional<std::array<double, N>> optional_numbers(std::string_view key);
+  /// An array of any number of finite numbers, or nullopt when absent (and
+  /// then absent when resolved).
+  std::optional<std::vector<double>> optional_number_list(std::string_view key);
   /// An array of exactly N finite numbers that must be given; finish()
   /// reports it when missing.
   template <std::size_t N>

@@ -1,6 +1,9 @@
 #include "fdem/io/vtu_writer.hpp"
 
+#include <array>
+#include <bit>
 #include <charconv>
+#include <type_traits>
 
 #include "fdem/io/atomic_file.hpp"
 
@@ -15,54 +18,126 @@ void append_number(std::string& out, double value) {
   out += ' ';
 }
 
-/// One <DataArray>; 2-component fields are padded to 3 so that ParaView
-/// treats them as vectors.
-void append_array(std::string& out, const VtuField& field, std::size_t count) {
-  const int shown = field.components == 2 ? 3 : field.components;
-  out += "<DataArray type=\"Float64\" Name=\"" + field.name + "\" NumberOfComponents=\"" +
-         std::to_string(shown) + "\" format=\"ascii\">\n";
-  const auto& v = *field.values;
-  for (std::size_t i = 0; i < count; ++i) {
-    for (int c = 0; c < field.components; ++c) append_number(out, v[i * field.components + c]);
-    if (field.components == 2) out += "0 ";
-    out += '\n';
+template <class T>
+constexpr const char* vtk_type() {
+  if constexpr (std::is_same_v<T, double>) return "Float64";
+  if constexpr (std::is_same_v<T, int64_t>) return "Int64";
+  if constexpr (std::is_same_v<T, int32_t>) return "Int32";
+  if constexpr (std::is_same_v<T, uint8_t>) return "UInt8";
+}
+
+constexpr const char* kTensorComponents[6] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
+
+/// The <DataArray> elements of a piece and their appended block: each
+/// array's bytes follow a UInt64 count of them (header_type="UInt64"), at
+/// the offset its element gives from the block's start.
+class Appended {
+ public:
+  /// Adds an array of `values`, `components` to a tuple; `padded` 2-vectors
+  /// get a z = 0 (written as 3 components). A field-data array (`field`)
+  /// says its number of tuples, which a piece's arrays take from the piece.
+  template <class T>
+  void array(std::string& xml, const std::string& name, int components, std::span<const T> values,
+             bool padded = false, bool field = false) {
+    const int written = padded ? 3 : components;
+    const std::size_t tuples = values.size() / std::size_t(components);
+    xml += "<DataArray type=\"" + std::string(vtk_type<T>()) + "\"";
+    if (!name.empty()) xml += " Name=\"" + name + "\"";
+    xml += " NumberOfComponents=\"" + std::to_string(written) + "\"";
+    if (field) xml += " NumberOfTuples=\"" + std::to_string(tuples) + "\"";
+    if (components == 6)
+      for (int c = 0; c < 6; ++c)
+        xml += " ComponentName" + std::to_string(c) + "=\"" + kTensorComponents[c] + "\"";
+    xml += " format=\"appended\" offset=\"" + std::to_string(data_.size()) + "\"/>\n";
+    put(uint64_t(tuples * std::size_t(written) * sizeof(T)));
+    if (!padded) {
+      data_.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
+      return;
+    }
+    for (std::size_t i = 0; i < tuples; ++i) {
+      put(values[2 * i]);
+      put(values[2 * i + 1]);
+      put(T(0));
+    }
   }
-  out += "</DataArray>\n";
+  /// A String array of `names` (field data): each name and its NUL.
+  void names(std::string& xml, const std::string& name, const std::vector<std::string>& names) {
+    xml += "<Array type=\"String\" Name=\"" + name + "\" NumberOfTuples=\"" +
+           std::to_string(names.size()) + "\" format=\"appended\" offset=\"" +
+           std::to_string(data_.size()) + "\"/>\n";
+    std::size_t bytes = 0;
+    for (const std::string& n : names) bytes += n.size() + 1;
+    put(uint64_t(bytes));
+    for (const std::string& n : names) data_.append(n.c_str(), n.size() + 1);
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  template <class T>
+  void put(T value) {
+    data_.append(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  std::string data_;
+};
+
+void field_arrays(std::string& xml, Appended& block, const std::vector<VtuField>& fields) {
+  for (const VtuField& f : fields)
+    std::visit([&](auto values) { block.array(xml, f.name, f.components, values,
+                                              f.components == 2); },
+               f.values);
+}
+
+std::string attribute(const char* which, const std::string& name) {
+  return name.empty() ? "" : std::string(" ") + which + "=\"" + name + "\"";
 }
 
 }  // namespace
 
-void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<double>* displacement,
-               const std::vector<VtuField>& point_fields,
-               const std::vector<VtuField>& cell_fields) {
+void write_vtu(const std::string& path, const Mesh& mesh, const MeshTags& tags,
+               const VtuContent& content) {
   const std::size_t nn = mesh.node_count(), ne = mesh.element_count();
-  std::string out;
-  out.reserve(64 * (nn + ne));
-  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-         "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"" +
-         std::to_string(nn) + "\" NumberOfCells=\"" + std::to_string(ne) + "\">\n";
-  out += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t n = 0; n < nn; ++n) {
-    const double dx = displacement ? (*displacement)[2 * n] : 0.0;
-    const double dy = displacement ? (*displacement)[2 * n + 1] : 0.0;
-    append_number(out, mesh.x[n] + dx);
-    append_number(out, mesh.y[n] + dy);
-    out += "0\n";
+  static_assert(sizeof(std::array<int32_t, 3>) == 3 * sizeof(int32_t));
+  Appended block;
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                    "byte_order=\"";
+  xml += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+  xml += "\" header_type=\"UInt64\">\n<UnstructuredGrid>\n<FieldData>\n";
+  if (content.time) {
+    const double t = *content.time;
+    block.array(xml, "TimeValue", 1, std::span<const double>(&t, 1), false, true);
   }
-  out += "</DataArray>\n</Points>\n<Cells>\n";
-  out += "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& t : mesh.triangles)
-    out += std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
-  out += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t e = 0; e < ne; ++e) out += std::to_string(3 * (e + 1)) + '\n';
-  out += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t e = 0; e < ne; ++e) out += "5\n";  // VTK_TRIANGLE
-  out += "</DataArray>\n</Cells>\n<PointData>\n";
-  for (const auto& f : point_fields) append_array(out, f, nn);
-  out += "</PointData>\n<CellData>\n";
-  for (const auto& f : cell_fields) append_array(out, f, ne);
-  out += "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  write_file_atomic(path, out);
+  block.names(xml, "region_names", tags.region_names);
+  block.names(xml, "boundary_names", tags.boundary_names);
+  block.names(xml, "crack_names", tags.crack_names);
+  xml += "</FieldData>\n<Piece NumberOfPoints=\"" + std::to_string(nn) + "\" NumberOfCells=\"" +
+         std::to_string(ne) + "\">\n<Points>\n";
+  std::vector<double> points(3 * nn);
+  for (std::size_t n = 0; n < nn; ++n) {
+    points[3 * n] = mesh.x[n];
+    points[3 * n + 1] = mesh.y[n];
+  }
+  block.array(xml, "", 3, std::span<const double>(points));
+  xml += "</Points>\n<Cells>\n";
+  block.array(xml, "connectivity", 1,
+              std::span<const int32_t>(reinterpret_cast<const int32_t*>(mesh.triangles.data()), 3 * ne));
+  std::vector<int64_t> offsets(ne);
+  for (std::size_t e = 0; e < ne; ++e) offsets[e] = int64_t(3 * (e + 1));
+  block.array(xml, "offsets", 1, std::span<const int64_t>(offsets));
+  const std::vector<uint8_t> types(ne, 5);  // VTK_TRIANGLE
+  block.array(xml, "types", 1, std::span<const uint8_t>(types));
+  xml += "</Cells>\n<PointData" + attribute("Vectors", content.point_vectors) + ">\n";
+  field_arrays(xml, block, content.point_fields);
+  block.array(xml, "boundary", 1, std::span<const int32_t>(tags.boundary));
+  block.array(xml, "crack", 1, std::span<const int32_t>(tags.crack));
+  block.array(xml, "crack_face", 1, std::span<const int32_t>(tags.crack_face));
+  xml += "</PointData>\n<CellData" + attribute("Tensors", content.cell_tensors) +
+         attribute("Scalars", content.cell_scalars) + ">\n";
+  field_arrays(xml, block, content.cell_fields);
+  block.array(xml, "region", 1, std::span<const int32_t>(tags.region));
+  xml += "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+  xml += block.data();
+  xml += "\n</AppendedData>\n</VTKFile>\n";
+  write_file_atomic(path, xml);
 }
 
 PvdSeries::PvdSeries(std::string path) : path_(std::move(path)) {}

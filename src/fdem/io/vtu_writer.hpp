@@ -1,28 +1,47 @@
 #pragma once
 /// \file VTK UnstructuredGrid (.vtu) files and the .pvd series ParaView
-/// opens.
+/// opens (docs/vtu-fields.md).
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fdem/io/binary_stream.hpp"
 #include "fdem/mesh/mesh.hpp"
+#include "fdem/mesh/mesh_tags.hpp"
 
 namespace fdem {
 
 /// A field to write: `components` values per point (or per cell), flat.
+/// Two components are written as a 3-vector (z = 0), so that ParaView
+/// treats them as vectors; six as a symmetric tensor (XX, YY, ZZ, XY, YZ,
+/// XZ, VTK's order).
 struct VtuField {
   std::string name;
   int components = 1;
-  const std::vector<double>* values = nullptr;
+  std::variant<std::span<const double>, std::span<const int32_t>, std::span<const uint8_t>>
+      values;
 };
 
-/// Writes `mesh` as a .vtu file, with the points at the reference positions
-/// plus `displacement` when given (2 values per node), and the given point
-/// and cell fields. Throws OutputError naming `path`.
-void write_vtu(const std::string& path, const Mesh& mesh,
-               const std::vector<double>* displacement,
-               const std::vector<VtuField>& point_fields,
-               const std::vector<VtuField>& cell_fields);
+/// What a .vtu file holds besides the mesh and its tags.
+struct VtuContent {
+  std::optional<double> time;        ///< t [s], as field data TimeValue
+  std::vector<VtuField> point_fields;
+  std::vector<VtuField> cell_fields;
+  std::string point_vectors;  ///< the point field ParaView takes as the vectors ("" none)
+  std::string cell_tensors;   ///< the cell field taken as the tensors ("" none)
+  std::string cell_scalars;   ///< the cell field taken as the scalars ("" none)
+};
+
+/// Writes `mesh` as a .vtu file: the points at the reference positions,
+/// the triangles, the tags (cell data region, point data boundary, crack
+/// and crack_face, their names as field data) and `content`, every array in
+/// one raw appended block (UInt64 headers, the host's byte order). Throws
+/// OutputError naming `path`.
+void write_vtu(const std::string& path, const Mesh& mesh, const MeshTags& tags,
+               const VtuContent& content);
 
 /// A .pvd collection: a time series of .vtu files.
 class PvdSeries {

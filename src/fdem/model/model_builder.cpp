@@ -14,6 +14,7 @@
 #include "fdem/model/prestress_model.hpp"
 #include "fdem/mesh/boundary_normals.hpp"
 #include "fdem/model/registry.hpp"
+#include "fdem/model/snapshot_times.hpp"
 #include "fdem/solver/gravity_forces.hpp"
 
 namespace fdem {
@@ -237,8 +238,11 @@ Probes build_probes(const Case& c, Simulation& sim, const std::string& dir) {
         dir + "/crack_" + crack.name + ".csv"));
     sim.add_observer(p.monitors.back().get());
   }
-  if (c.output.fields_every > 0) {
-    p.fields = std::make_unique<FieldWriter>(dir, c.output.fields_every, c.output.fields_window);
+  if (auto schedule = snapshot_schedule(c, sim.dt(), sim.total_steps())) {
+    const IsotropicMaterial m = material_of(c.material);
+    // szz = nu (sxx + syy) in plane strain (eps_zz = 0), 0 in plane stress.
+    const double out_of_plane = m.plane == Plane::strain ? m.poisson_ratio : 0.0;
+    p.fields = std::make_unique<FieldWriter>(dir, sim.mesh(), std::move(*schedule), out_of_plane);
     sim.add_observer(p.fields.get());
   }
   for (std::size_t i = 0; i < c.sensor_lines.size(); ++i) {

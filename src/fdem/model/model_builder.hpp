@@ -49,7 +49,7 @@ struct Probes {
   std::unique_ptr<SensorRecorder> sensors;
   std::unique_ptr<EnergyRecorder> energy;
   std::vector<std::unique_ptr<CrackMonitor>> monitors;
-  std::unique_ptr<FieldWriter> fields;  ///< null without output.fields_every
+  std::unique_ptr<FieldWriter> fields;  ///< null without snapshots (snapshot_schedule)
   std::vector<std::unique_ptr<SensorLineRecorder>> lines;  ///< one per `[[sensor_lines]]`
 };
 

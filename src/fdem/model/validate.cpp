@@ -207,6 +207,37 @@ void check_sensor_lines(const std::vector<SensorLineSpec>& lines, const Checker&
   }
 }
 
+/// output.fields_times and output.fields_period: one way to schedule the
+/// snapshots at a time, times inside fields_window (already checked).
+void check_snapshot_times(const OutputSpec& o, const Checker& k) {
+  const auto& w = o.fields_window;
+  const std::string window = "output.fields_window = [" + format_toml_number(w[0]) + ", " +
+                             format_toml_number(w[1]) + "] (default [0, time.duration])";
+  if (o.fields_times) {
+    const std::string key = "output.fields_times";
+    k.require(o.fields_every == 0, key, "give output.fields_every (steps) or output.fields_times "
+                                        "(seconds), not both; set output.fields_every = 0");
+    k.require(!o.fields_period, key, "give output.fields_times or output.fields_period, not both");
+    const std::vector<double>& t = *o.fields_times;
+    k.require(!t.empty(), key, "must list at least one time [s]");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      k.require(t[i] >= w[0] && t[i] < w[1], key,
+                "time " + format_toml_number(t[i]) + " s is outside " + window +
+                    ": each must be t0 <= t < t1");
+      if (i > 0)
+        k.require(t[i] > t[i - 1], key,
+                  "must increase: " + format_toml_number(t[i]) + " s follows " +
+                      format_toml_number(t[i - 1]) + " s");
+    }
+  }
+  if (o.fields_period) {
+    const std::string key = "output.fields_period";
+    k.require(o.fields_every == 0, key, "give output.fields_every (steps) or output.fields_period "
+                                        "(seconds), not both; set output.fields_every = 0");
+    k.positive(key, *o.fields_period);
+  }
+}
+
 void check(const Case& c, const Checker& k) {
   k.name("name", c.name, NameChars::folder, 0,
          "it names the output folder out/<name>; the default name is the case file's name "
@@ -302,6 +333,7 @@ void check(const Case& c, const Checker& k) {
   k.at_least("output.fields_every", c.output.fields_every, 0);
   k.at_least("output.energy_every", c.output.energy_every, 1);
   k.window("output.fields_window", c.output.fields_window, c.time.duration);
+  check_snapshot_times(c.output, k);
   k.non_negative("output.checkpoint_every", c.output.checkpoint_every);
   k.at_least("limits.max_elements", c.limits.max_elements, 1);
   k.positive("limits.max_output_bytes", c.limits.max_output_bytes);

@@ -4,13 +4,14 @@
 #include <filesystem>
 
 #include "fdem/core/error.hpp"
+#include "fdem/material/von_mises.hpp"
 
 namespace fdem {
 
-FieldWriter::FieldWriter(const std::string& output_dir, int every,
-                         const std::array<double, 2>& window)
-    : dir_(output_dir), every_(std::size_t(every)), window_(window),
-      series_(output_dir + "/fields.pvd") {}
+FieldWriter::FieldWriter(const std::string& output_dir, const Mesh& mesh,
+                         SnapshotSchedule schedule, double out_of_plane)
+    : dir_(output_dir), schedule_(std::move(schedule)), out_of_plane_(out_of_plane),
+      series_(output_dir + "/fields.pvd"), tags_(mesh_tags(mesh)) {}
 
 void FieldWriter::open() {
   const std::filesystem::path folder = dir_ + "/fields";
@@ -36,20 +37,39 @@ void FieldWriter::check_resumable() const {
 }
 
 void FieldWriter::observe(const StateView& sim) {
-  if (sim.step_index() % every_ != 0 || sim.time() < window_[0] || sim.time() >= window_[1])
-    return;
+  if (!schedule_.due(sim.step_index(), sim.dt(), count_)) return;
   char name[64];
   std::snprintf(name, sizeof name, "fields/fields_%09zu.vtu", sim.step_index());
   sim.synchronised_velocity(velocity_);
   sim.stresses(stress_);
-  std::vector<VtuField> points{{"displacement", 2, &sim.displacement()},
-                               {"velocity", 2, &velocity_}};
-  if (const ContactFields* c = sim.contact()) {
-    in_contact_.assign(c->node_in_contact().begin(), c->node_in_contact().end());
-    points.push_back({"contact_force", 2, &c->node_force()});
-    points.push_back({"in_contact", 1, &in_contact_});
+  const std::size_t ne = stress_.size() / 3;
+  tensor_.assign(6 * ne, 0.0);
+  von_mises_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const double sxx = stress_[3 * e], syy = stress_[3 * e + 1], sxy = stress_[3 * e + 2];
+    const double szz = out_of_plane_ * (sxx + syy);
+    double* t = &tensor_[6 * e];  // VTK's order: XX, YY, ZZ, XY, YZ, XZ
+    t[0] = sxx;
+    t[1] = syy;
+    t[2] = szz;
+    t[3] = sxy;
+    von_mises_[e] = von_mises(sxx, syy, sxy, szz);
   }
-  write_vtu(dir_ + "/" + name, sim.mesh(), &sim.displacement(), points, {{"stress", 3, &stress_}});
+  VtuContent content;
+  content.time = sim.time();
+  content.point_fields = {{"displacement", 2, std::span<const double>(sim.displacement())},
+                          {"velocity", 2, std::span<const double>(velocity_)}};
+  if (const ContactFields* c = sim.contact()) {
+    content.point_fields.push_back({"contact_force", 2, std::span<const double>(c->node_force())});
+    content.point_fields.push_back(
+        {"in_contact", 1, std::span<const uint8_t>(c->node_in_contact())});
+  }
+  content.cell_fields = {{"stress", 6, std::span<const double>(tensor_)},
+                         {"von_mises", 1, std::span<const double>(von_mises_)}};
+  content.point_vectors = "displacement";
+  content.cell_tensors = "stress";
+  content.cell_scalars = "von_mises";
+  write_vtu(dir_ + "/" + name, sim.mesh(), tags_, content);
   series_.add(sim.time(), name);
   ++count_;
 }

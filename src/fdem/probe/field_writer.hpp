@@ -1,22 +1,31 @@
 #pragma once
-/// \file VTU snapshots of the fields and the fields.pvd series (SPEC 3.3).
+/// \file VTU snapshots of the fields and the fields.pvd series (SPEC 3.3,
+/// docs/vtu-fields.md).
 #include <string>
 #include <vector>
 
 #include "fdem/io/vtu_writer.hpp"
+#include "fdem/mesh/mesh_tags.hpp"
+#include "fdem/probe/snapshot_schedule.hpp"
 #include "fdem/probe/step_observer.hpp"
 
 namespace fdem {
 
-/// Every `output.fields_every` steps inside `output.fields_window` writes `fields/fields_<step>.vtu` with
-/// point fields displacement [m], velocity [m/s] and, with contact,
-/// contact_force [N/m] and in_contact (0/1), and the cell field stress
-/// (xx, yy, xy) [Pa] on the deformed mesh; `fields.pvd` lists them.
+/// At the steps of its SnapshotSchedule writes `fields/fields_<step>.vtu`
+/// on the reference mesh, with the time t^n as field data TimeValue, point
+/// fields displacement [m] (ParaView's Warp By Vector moves the points by
+/// it), velocity [m/s] and, with contact, contact_force [N/m] and
+/// in_contact (0/1), cell fields stress (a symmetric tensor XX, YY, ZZ, XY,
+/// YZ, XZ [Pa]) and von_mises [Pa], and the mesh's tags (MeshTags);
+/// `fields.pvd` lists them at their times t^n.
 class FieldWriter : public StepObserver {
  public:
-  /// Writes into `output_dir`/fields once open() has created it.
-  /// Every `every` >= 1 steps with t0 <= t < t1 in `window` [s].
-  FieldWriter(const std::string& output_dir, int every, const std::array<double, 2>& window);
+  /// Writes `mesh` (the run's) into `output_dir`/fields once open() has
+  /// created it, at the steps of `schedule`. The out-of-plane normal stress is written as
+  /// szz = `out_of_plane` (sxx + syy): 0 in plane stress, nu in plane
+  /// strain (Hooke's law with eps_zz = 0).
+  FieldWriter(const std::string& output_dir, const Mesh& mesh, SnapshotSchedule schedule,
+              double out_of_plane);
   /// Creates the `fields` folder (refusing a symbolic link there, with
   /// OutputError), and after load() rewrites fields.pvd with the loaded
   /// entries.
@@ -36,11 +45,12 @@ class FieldWriter : public StepObserver {
 
  private:
   std::string dir_;
-  std::size_t every_;
-  std::array<double, 2> window_;  ///< t0 <= t < t1 [s]
+  SnapshotSchedule schedule_;
+  double out_of_plane_;
   PvdSeries series_;
   std::size_t count_ = 0;
-  std::vector<double> velocity_, stress_, in_contact_;
+  MeshTags tags_;
+  std::vector<double> velocity_, stress_, tensor_, von_mises_;
 };
 
 }  // namespace fdem

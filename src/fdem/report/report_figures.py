@@ -10,7 +10,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from report_files import list_folder, pvd_series, read_vtu
+from report_fields import draw_geometry, frame_title, model_geometry, quarter_frames
+from report_files import NUMBER, list_folder, pvd_series, read_vtu
 
 DPI = 110
 MICRO = 1e6  # m -> um
@@ -208,8 +209,9 @@ def crack_figures(run, crack, data):
 
 
 def snapshots(run):
-    """(time or None, vtu path) of the snapshots to show: up to 4, evenly over
-    the last excitation period when the series spans one."""
+    """(time or None, vtu path) of the snapshots to show: those at 0, T/4, T/2
+    and 3T/4 of the last excitation cycle T = 1 / fundamental
+    (report_fields.quarter_frames), else up to 4 evenly over the last period."""
     pvd = run.path("fields.pvd")
     if os.path.exists(pvd):
         series = pvd_series(pvd, run.folder)
@@ -222,24 +224,63 @@ def snapshots(run):
         run.skip(f"{len(missing)} snapshot file(s) of fields.pvd are missing (the first: "
                  f"{os.path.relpath(missing[0], run.folder)}): fields.png leaves them out")
     series = [x for x in series if os.path.exists(x[1])]
-    if run.fundamental and series and series[-1][0] is not None:
-        start = series[-1][0] - 1 / run.fundamental
+    period = 1 / run.fundamental if run.fundamental else None
+    t0, frames = quarter_frames(series, period, drive_start(run))
+    if frames:
+        return frames
+    if period and series and series[-1][0] is not None:
+        start = series[-1][0] - period
         series = [x for x in series if x[0] > start] or series
     if len(series) > 4:
         series = [series[i] for i in np.linspace(0, len(series) - 1, 4).round().astype(int)]
     return series
 
 
-def plot_fields_row(axes, shots, meshes, limit):
-    """One row of v_y snapshots on the deformed mesh; returns the last image."""
+def drive_start(run):
+    """When the first excitation starts [s] (its cycles count from there)."""
+    return run.from_case(("excitation", 0, "start"), NUMBER, 0.0)
+
+
+def cycle_start(run, shots):
+    """t0 of the quarter frames `shots` (None when they are not quarter frames)."""
+    period = 1 / run.fundamental if run.fundamental else None
+    t0, frames = quarter_frames(shots, period, drive_start(run))
+    return t0 if frames == list(shots) else None
+
+
+def plot_fields_row(axes, shots, meshes, limit, run):
+    """One row of v_y snapshots on the reference mesh with the model's
+    geometry, each titled by its time in periods; returns the last image."""
+    period = 1 / run.fundamental if run.fundamental else None
+    t0 = cycle_start(run, shots)
+    geometry = model_geometry(run)
     for ax, (t, _), (xy, cells, v) in zip(axes, shots, meshes):
         image = ax.tripcolor(xy[:, 0] * 1e3, xy[:, 1] * 1e3, cells, v[:, 1], shading="gouraud",
                              cmap="RdBu_r", vmin=-limit, vmax=limit)
+        draw_geometry(ax, geometry)
         ax.set_aspect("equal")
         ax.set_xlabel("x [mm]")
-        ax.set_title(f"t = {t * 1e3:.4g} ms" if t is not None else "", fontsize=9)
+        ax.set_title(frame_title(t, t0, period), fontsize=9)
     axes[0].set_ylabel("y [mm]")
-    return image
+    return image, t0
+
+
+def fields_suptitle(what, t0, run):
+    if t0 is None:
+        return f"{what}: velocity field v_y on the reference mesh"
+    return (f"{what}: velocity field v_y over the last cycle, from t0 = {t0 * 1e3:.5g} ms "
+            f"(T = 1/f = {1e6 / run.fundamental:.4g} us), on the reference mesh")
+
+
+def geometry_legend(fig, axes):
+    """One legend of the geometry's markers, below the frames."""
+    handles = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, handle)
+    if handles:
+        fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles),
+                   fontsize=8, frameon=False)
 
 
 def fields_figure(run):
@@ -248,30 +289,38 @@ def fields_figure(run):
         return None
     meshes = [read_vtu(path) for _, path in shots]
     limit = max(float(np.max(np.abs(v[:, 1]))) for _, _, v in meshes) or 1.0
-    fig, axes = plt.subplots(1, len(shots), squeeze=False, figsize=(2.6 * len(shots) + 1.2, 5))
-    image = plot_fields_row(axes[0], shots, meshes, limit)
+    fig, axes = plt.subplots(1, len(shots), squeeze=False, figsize=(2.6 * len(shots) + 1.2, 5.6))
+    image, t0 = plot_fields_row(axes[0], shots, meshes, limit, run)
     fig.colorbar(image, ax=axes[0].tolist(), label="v_y [m/s]")
-    fig.suptitle(f"{run.name}: velocity field v_y")
+    fig.suptitle(fields_suptitle(run.name, t0, run), fontsize=10)
+    geometry_legend(fig, axes[0])
     return run.save(fig, "fields.png")
 
 
 def sweep_fields_figure(folder, runs):
-    """The paper's Fig. 5: one row of snapshots per point that has them, on
-    one colour scale, so the intact plate and the cracked one compare."""
-    rows = [(label, run.snapshots) for label, run in runs if run.snapshots]
+    """The paper's Fig. 5: one row of snapshots per point that has them, at
+    the same fractions of the last cycle, on one colour scale, so the intact
+    plate and the cracked one compare."""
+    rows = [(label, run) for label, run in runs if run.snapshots]
     if len(rows) < 2:
         return ""
-    meshes = [[read_vtu(path) for _, path in shots] for _, shots in rows]
+    meshes = [[read_vtu(path) for _, path in run.snapshots] for _, run in rows]
     limit = max(float(np.max(np.abs(v[:, 1]))) for row in meshes for _, _, v in row) or 1.0
-    columns = max(len(shots) for _, shots in rows)
+    columns = max(len(run.snapshots) for _, run in rows)
     fig, axes = plt.subplots(len(rows), columns, squeeze=False,
-                             figsize=(2.6 * columns + 1.2, 4.6 * len(rows)))
-    for r, ((label, shots), row) in enumerate(zip(rows, meshes)):
-        image = plot_fields_row(axes[r], shots, row, limit)
+                             figsize=(2.6 * columns + 1.2, 4.8 * len(rows) + 0.6))
+    starts = []
+    for r, ((label, run), row) in enumerate(zip(rows, meshes)):
+        image, t0 = plot_fields_row(axes[r], run.snapshots, row, limit, run)
+        starts.append(t0)
         axes[r, 0].set_ylabel(f"{label}\ny [mm]", fontsize=8)
-        for ax in axes[r, len(shots):]:
+        for ax in axes[r, len(run.snapshots):]:
             ax.axis("off")
     fig.colorbar(image, ax=axes.ravel().tolist(), label="v_y [m/s]")
-    fig.suptitle("velocity field v_y over the last cycle")
+    same = len(set(starts)) == 1 and starts[0] is not None
+    fig.suptitle(fields_suptitle("Fig. 5", starts[0], rows[0][1]) if same else
+                 "Fig. 5: velocity field v_y on the reference mesh (the rows' frames differ "
+                 "in time: see their titles)", fontsize=10)
+    geometry_legend(fig, axes.ravel())
     save_figure(fig, os.path.join(folder, "figures", "fields.png"))
     return "<img src='figures/fields.png' alt='velocity snapshots'>\n"

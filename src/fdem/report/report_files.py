@@ -233,30 +233,81 @@ def note_skip(notes, folder, message):
     notes.append(message)
 
 
-def data_array(path, piece, where, kind):
-    """The numbers of a DataArray of a VTU piece, three to a row."""
-    element = None if piece is None else piece.find(where)
-    if element is None:
-        raise BadFile(path, f"no UnstructuredGrid/Piece/{where}")
-    try:
-        return np.array((element.text or "").split(), kind).reshape(-1, 3)
-    except (ValueError, OverflowError):
-        raise BadFile(path, f"{where} should hold numbers, three to a point or a triangle")
+# numpy's dtype of each VTK type fdem writes (without the byte order).
+VTK_TYPES = {"Float64": "f8", "Float32": "f4", "Int64": "i8", "Int32": "i4", "UInt64": "u8",
+             "UInt32": "u4", "UInt8": "u1"}
+
+
+class VtuFile:
+    """The XML of a VTU file and its raw appended block, if any (what fdem
+    writes since issue 16: docs/vtu-fields.md), or an ASCII file (earlier
+    fdem)."""
+
+    def __init__(self, path):
+        self.path = path
+        with open_file(path) as f:
+            data = f.read()
+        start = data.find(b"<AppendedData")
+        self.block = None
+        if start >= 0:
+            underscore = data.find(b"_", start)
+            if underscore < 0 or b'encoding="raw"' not in data[start:underscore]:
+                raise BadFile(path, "the AppendedData should be raw, after an underscore")
+            self.block = memoryview(data)[underscore + 1:]
+            data = data[:start] + b"</VTKFile>"
+        try:
+            root = ElementTree.fromstring(data)
+        except ElementTree.ParseError as e:
+            line, column = e.position
+            raise BadFile(path, str(e).split(":")[0], line, column + 1)
+        order = {"LittleEndian": "<", "BigEndian": ">"}.get(root.get("byte_order", "LittleEndian"))
+        self.header = VTK_TYPES.get(root.get("header_type", "UInt32"))
+        if order is None or self.header not in ("u4", "u8"):
+            raise BadFile(path, "byte_order should be LittleEndian or BigEndian and "
+                          "header_type UInt32 or UInt64")
+        self.order = order
+        self.piece = root.find("UnstructuredGrid/Piece")
+
+    def array(self, where, components):
+        """The values of a DataArray of the piece, `components` to a row."""
+        element = None if self.piece is None else self.piece.find(where)
+        if element is None:
+            raise BadFile(self.path, f"no UnstructuredGrid/Piece/{where}")
+        kind = VTK_TYPES.get(element.get("type"))
+        if kind is None:
+            raise BadFile(self.path, f"{where} has an unknown type {clip(element.get('type'))}")
+        try:
+            if element.get("format") == "appended":
+                if self.block is None:
+                    raise ValueError("no AppendedData")
+                offset = int(element.get("offset"))
+                header = np.dtype(self.order + self.header)
+                size = int(np.frombuffer(self.block, header, 1, offset)[0])
+                values = np.frombuffer(self.block, self.order + kind, size // np.dtype(kind).itemsize,
+                                       offset + header.itemsize)
+            else:
+                values = np.array((element.text or "").split(), kind)
+            return values.reshape(-1, components)
+        except (ValueError, TypeError, OverflowError):
+            raise BadFile(self.path, f"{where} should hold {components} numbers to a row")
 
 
 def read_vtu(path):
-    """Points (x, y) [m], triangles and velocity (vx, vy) [m/s] of an ASCII VTU file."""
-    piece = read_xml(path).find("UnstructuredGrid/Piece")
-    points = data_array(path, piece, "Points/DataArray", float)
-    cells = data_array(path, piece, "Cells/DataArray[@Name='connectivity']", int)
-    v = data_array(path, piece, "PointData/DataArray[@Name='velocity']", float)
+    """Points (x, y) [m], triangles and velocity (vx, vy) [m/s] of a VTU file.
+    The points are the reference positions in what fdem writes since issue 16
+    (the displacement is a point array); ASCII files of earlier fdem had them
+    deformed, by displacements far below what a figure shows."""
+    vtu = VtuFile(path)
+    points = vtu.array("Points/DataArray", 3)
+    cells = vtu.array("Cells/DataArray[@Name='connectivity']", 3)
+    v = vtu.array("PointData/DataArray[@Name='velocity']", 3)
     if len(cells) == 0 or cells.min() < 0 or cells.max() >= len(points):
         raise BadFile(path, f"the triangles should join the {len(points)} points")
     if len(v) != len(points):
         raise BadFile(path, f"{len(v)} velocities for {len(points)} points")
     if not (np.isfinite(points).all() and np.isfinite(v).all()):
         raise BadFile(path, "a point or a velocity is not finite")
-    return points[:, :2], cells, v[:, :2]
+    return points[:, :2], cells.astype(int), v[:, :2]
 
 
 def pvd_series(path, folder):

@@ -5,15 +5,13 @@
 #include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/model/snapshot_times.hpp"
 
 namespace fdem {
 
 namespace {
 
-constexpr double kNumber = 24;  ///< bytes of one number in a CSV or .vtu file
-
-/// Bytes of an integer up to `n` and its separator.
-double index_bytes(std::size_t n) { return double(std::to_string(n).size() + 1); }
+constexpr double kNumber = 24;  ///< bytes of one number in a CSV file
 
 std::string bytes_text(double bytes) {
   std::ostringstream o;
@@ -43,24 +41,6 @@ void refuse_elements(const Case& c, double elements, const std::string& how) {
 
 }  // namespace
 
-// As n dt only grows with k, the snapshots are the k of one range [first k
-// with n dt >= t0, first k with n >= steps or n dt >= t1), each end found
-// from its quotient and settled by FieldWriter's own comparisons.
-std::size_t snapshot_count(std::size_t steps, std::size_t every, double dt,
-                           const std::array<double, 2>& window) {
-  const auto time = [&](std::size_t k) { return double(k * every) * dt; };
-  const std::size_t end = (steps + every - 1) / every;  // the first k with k every >= steps
-  const auto first_at = [&](double t) {                 // the first k <= end with time(k) >= t
-    const double guess = std::ceil(t / (double(every) * dt));
-    std::size_t k = guess < double(end) ? std::size_t(std::max(guess, 0.0)) : end;
-    while (k > 0 && time(k - 1) >= t) --k;
-    while (k < end && time(k) < t) ++k;
-    return k;
-  };
-  const std::size_t first = first_at(window[0]), last = first_at(window[1]);
-  return last > first ? last - first : 0;
-}
-
 void check_planned_mesh(const Case& c) {
   if (!c.geometry.mesh.empty()) return;
   const GeometrySpec& g = c.geometry;
@@ -81,17 +61,18 @@ void check_mesh_size(const Case& c, const Mesh& mesh) {
 OutputEstimate estimate_output(const Case& c, const Simulation& sim) {
   const std::size_t steps = sim.total_steps();
   OutputEstimate e;
-  if (c.output.fields_every > 0) {
-    e.snapshots =
-        snapshot_count(steps, std::size_t(c.output.fields_every), sim.dt(), c.output.fields_window);
-    // Per node: position, displacement and velocity (2 numbers each, a
-    // padding 0 and a newline) and with contact the contact force and
-    // in_contact, zero away from the crack faces (a few bytes). Per
-    // element: 3 node indices, an offset, a type and the stress (3).
+  if (const auto schedule = snapshot_schedule(c, sim.dt(), steps)) {
+    e.snapshots = schedule->count(steps, sim.dt());
+    // The raw appended VTU (docs/vtu-fields.md): per node the points, the
+    // displacement and the velocity (3 doubles each), with contact the
+    // contact force (3) and in_contact (1 byte), and 3 tags (Int32); per
+    // element 3 node indices (Int32), an offset (Int64), a type (1 byte),
+    // the stress tensor (6 doubles), von Mises (1) and the region (Int32);
+    // the XML and the names, a few kB.
     const std::size_t nodes = sim.mesh().node_count(), elements = sim.mesh().element_count();
-    const double per_node = 6 * kNumber + 8 + (sim.contact() ? 10 : 0);
-    const double per_element = 3 * index_bytes(nodes) + index_bytes(3 * elements) + 2 + 3 * kNumber;
-    if (e.snapshots > 0) e.snapshot = per_node * double(nodes) + per_element * double(elements);
+    const double per_node = 9 * 8.0 + 3 * 4.0 + (sim.contact() ? 3 * 8.0 + 1 : 0);
+    const double per_element = 3 * 4.0 + 8 + 1 + 7 * 8.0 + 4;
+    if (e.snapshots > 0) e.snapshot = 4096 + per_node * double(nodes) + per_element * double(elements);
   }
   int sensor_every = 0;
   for (const SensorSpec& s : c.sensors)
@@ -144,7 +125,9 @@ void check_output_size(const Case& c, const Simulation& sim) {
   else if (largest == e.energy)
     msg << "write energy.csv less often with a larger output.energy_every";
   else
-    msg << "write fewer snapshots with a larger output.fields_every";
+    msg << (c.output.fields_period ? "write fewer snapshots with a larger output.fields_period"
+            : c.output.fields_times    ? "ask for fewer output.fields_times"
+                                       : "write fewer snapshots with a larger output.fields_every");
   throw InputError(msg.str());
 }
 

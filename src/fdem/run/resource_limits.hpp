@@ -41,12 +41,6 @@ struct OutputEstimate {
   double total() const { return double(snapshots) * snapshot + csv() + harmonics; }
 };
 
-/// The snapshots FieldWriter writes in a run of `steps` steps of dt [s]:
-/// the steps n = k every (every >= 1) with n < steps and
-/// window[0] <= n dt < window[1]. Costs the same for any step count.
-std::size_t snapshot_count(std::size_t steps, std::size_t every, double dt,
-                           const std::array<double, 2>& window);
-
 /// The estimate for `sim`, run to its end with the outputs of its case `c`.
 OutputEstimate estimate_output(const Case& c, const Simulation& sim);
 
