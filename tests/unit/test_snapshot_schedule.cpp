@@ -75,6 +75,16 @@ TEST(SnapshotSchedule, QuarterPeriodsOfTheLastCycle) {
   EXPECT_EQ(written_steps(s, 148751, 4e-9).size(), 3u);
 }
 
+// A requested time on a step, but for round-off, is written at that step:
+// 0.59e-3 + 2 * 1e-6 is 0.5920000000000001e-3 in doubles, above
+// 59200 * 1e-8, and without the allowance its snapshot would be one step late.
+TEST(SnapshotSchedule, ATimeOnAStepWithinRoundOffIsWrittenAtThatStep) {
+  const auto s = fdem::SnapshotSchedule::periodic(1e-6, {0.59e-3, 0.6e-3});
+  std::vector<std::size_t> expected;
+  for (std::size_t k = 0; k < 10; ++k) expected.push_back(59000 + 100 * k);
+  EXPECT_EQ(written_steps(s, 60000, 1e-8), expected);
+}
+
 // A resumed run goes on from its checkpoint's count: the snapshots after it
 // are those of an uninterrupted run.
 TEST(SnapshotSchedule, AResumedRunWritesTheRemainingSnapshots) {
