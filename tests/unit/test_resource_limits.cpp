@@ -75,10 +75,11 @@ TEST(ResourceLimits, TheOutputEstimateErrsHighByLessThanHalf) {
   }
   for (const char* f : {"sensors.csv", "energy.csv", "crack_mid.csv"})
     csv += double(fs::file_size(dir / f));
-  // Every number is counted at 24 bytes; zeros (the first snapshot, the
-  // padding, contact forces away from the crack) and short coordinates
-  // are shorter, so the estimate errs high, as a guard should, but by
-  // less than half (measured: +23% for the snapshots, +11% for the CSV).
+  // A CSV number is counted at 24 bytes; zeros and short numbers are
+  // shorter, so the estimate errs high, as a guard should, but by less than
+  // half (measured: +11% for the CSV). A VTU snapshot is binary, its size
+  // set by the node and element counts; 4 kB allowed for its XML make it
+  // err high by 4% on this small mesh.
   EXPECT_EQ(snapshots, 5u);
   EXPECT_EQ(e.snapshots, snapshots);
   EXPECT_GT(e.snapshot * double(e.snapshots) / vtu, 0.95);
