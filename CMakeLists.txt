@@ -87,7 +87,7 @@ set(FDEM_REPORT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/fdem_report.p
 target_compile_definitions(fdem_lib PRIVATE FDEM_REPORT_SCRIPT="${FDEM_REPORT_SCRIPT}")
 configure_file(${FDEM_REPORT_SCRIPT} ${CMAKE_CURRENT_BINARY_DIR}/fdem_report.py COPYONLY)
 # The modules it imports, beside it (Python finds them in the script's folder).
-foreach(module report_files report_figures report_lines)
+foreach(module report_files report_figures report_lines report_growth)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/fdem/report/${module}.py
                  ${CMAKE_CURRENT_BINARY_DIR}/${module}.py COPYONLY)
 endforeach()

@@ -6,6 +6,7 @@
 //   fdem run --resume out/x
 //   fdem mesh cases/examples/intact_plate.toml -o plate.vtu
 //   fdem sweep cases/examples/sweep_small.toml -o out/sweep_small
+//   fdem sweep cases/examples/sweep_small.toml -o out/sweep_small --jobs 2 --threads 1
 //   fdem report out/sweep_small
 //   fdem --version
 #include <CLI/CLI.hpp>
@@ -66,6 +67,18 @@ void refuse_empty(const CLI::Option* option, const std::string& value) {
     throw fdem::InputError("-o/" + option->get_name() + ": an empty path; give a folder or a file name");
 }
 
+/// Accepts a whole number from 1 to 9999 for `what` ("a thread count").
+CLI::Validator count_from_one(const std::string& what) {
+  return CLI::Validator(
+      [what](const std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && text.size() <= 4 && std::stoi(text) >= 1) return "";
+        return "'" + text + "' is not " + what + ": a whole number from 1 to 9999";
+      },
+      "1..9999");
+}
+
 /// The exit status once standard output has been flushed: a full disk or
 /// a closed pipe there (`fdem mesh ... > /dev/full`) fails the command.
 int with_flushed_stdout(int status) {
@@ -82,7 +95,7 @@ int run_command(int argc, char** argv) {
 
   std::string case_path, sweep_path, report_dir, output, resume_dir;
   std::vector<std::string> overrides;
-  int threads = 0;
+  int threads = 0, jobs = 0;
   bool quiet = false;
 
   CLI::App* run = app.add_subcommand("run", "run a case and write its output folder");
@@ -121,6 +134,16 @@ int run_command(int argc, char** argv) {
       sweep->add_option("-o,--output", output, "output folder (default: out/<sweep name>)");
   sweep->add_option("--set", overrides,
                     "override a key of every point: key.path=value (after the file's set)");
+  sweep->add_option("--jobs", jobs,
+                    "points run side by side, each in its own process (default: as many as "
+                    "fill the machine, below)")
+      ->check(count_from_one("a number of jobs"));
+  sweep->add_option("--threads", threads,
+                    "threads of each point's step loop. Default: with T = OMP_NUM_THREADS when "
+                    "set, else the processors, and P the points to run: J = min(T, P) jobs of "
+                    "T / J threads; with --jobs J only, T / J threads; with --threads N only, "
+                    "min(T / N, P) jobs; J x N never exceeds T unless both are given")
+      ->check(count_from_one("a thread count"));
 
   CLI::App* report = app.add_subcommand("report", "figures (PNG) and index.html of a run or sweep");
   report->add_option("outdir", report_dir, "output folder of fdem run or fdem sweep")->required();
@@ -148,7 +171,7 @@ int run_command(int argc, char** argv) {
     if (*sweep) {
       fdem::Sweep s = fdem::read_sweep(sweep_path);
       s.set.insert(s.set.end(), overrides.begin(), overrides.end());
-      return fdem::run_sweep(s, output.empty() ? "out/" + s.name : output);
+      return fdem::run_sweep(s, output.empty() ? "out/" + s.name : output, {jobs, threads});
     }
     fdem::RunOptions options;
     options.resume = !resume_dir.empty();

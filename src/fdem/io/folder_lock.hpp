@@ -32,6 +32,12 @@ class FolderLock {
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
 
+  /// In a child process forked while the lock is held: closes the child's
+  /// copy of the lock file, which would otherwise keep the folder locked
+  /// (flock follows the open file) after the parent ends, and leaves the
+  /// parent's lock as it is.
+  void close_in_child();
+
  private:
   int fd_ = -1;
 };

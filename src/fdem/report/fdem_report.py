@@ -88,6 +88,8 @@ from report_files import (
 
 from report_lines import sensor_line_figures
 
+from report_growth import growth_section
+
 from report_figures import (
     crack_figures,
     fields_figure,
@@ -334,6 +336,7 @@ def sweep_report(folder):
         save_figure(fig, os.path.join(folder, "figures", "spectra.png"))
         body += "<img src='figures/spectra.png' alt='spectra'>\n"
     body += sweep_fields_figure(folder, runs)
+    body += growth_section(folder)
     body += "<h2>sweep.csv</h2>\n" + table_html(header, cells)
     write_html(folder, f"fdem sweep: {os.path.basename(os.path.abspath(folder))}", body, skipped)
 

@@ -1,16 +1,22 @@
 #include "fdem/sweep/sweep.hpp"
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/execution_context.hpp"
 #include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
 #include "fdem/model/case_input.hpp"
 #include "fdem/io/folder_lock.hpp"
 #include "fdem/io/input_file.hpp"
 #include "fdem/run/run_case.hpp"
+#include "fdem/sweep/growth_table.hpp"
+#include "fdem/sweep/point_processes.hpp"
 #include "fdem/sweep/sweep_table.hpp"
 
 namespace fdem {
@@ -75,9 +81,46 @@ int refused_point(const fs::path& dir) {
   }
 }
 
+/// What the sweep writes as its points end, each file atomically:
+/// sweep.csv and, for a sweep over a drive amplitude, growth.csv and
+/// sweep.json.
+class SweepOutputs {
+ public:
+  SweepOutputs(const Sweep& sweep, const std::string& dir)
+      : dir_(dir), table_(sweep), drive_(drive_amplitude_key(sweep)) {
+    refuse_planted(table_path(), fs::file_type::regular);
+    if (!drive_) return;
+    growth_.emplace(sweep, *drive_);
+    refuse_planted(dir_ + "/growth.csv", fs::file_type::regular);
+    refuse_planted(dir_ + "/sweep.json", fs::file_type::regular);
+  }
+
+  std::string table_path() const { return dir_ + "/sweep.csv"; }
+
+  void record(std::size_t index, int status, const Json& summary) {
+    table_.record(index, status, summary);
+    if (growth_) growth_->record(index, status == exit_ok, summary);
+  }
+
+  void write() const {
+    write_file_atomic(table_path(), table_.csv());
+    if (!growth_) return;
+    write_file_atomic(dir_ + "/growth.csv", growth_->csv());
+    Json sweep_json = Json::object();
+    sweep_json["growth"] = growth_->fits();
+    write_file_atomic(dir_ + "/sweep.json", sweep_json.dump(2) + "\n");
+  }
+
+ private:
+  std::string dir_;
+  SweepTable table_;
+  std::optional<std::size_t> drive_;
+  std::optional<GrowthTable> growth_;
+};
+
 }  // namespace
 
-int run_sweep(const Sweep& sweep, const std::string& output_dir) {
+int run_sweep(const Sweep& sweep, const std::string& output_dir, const SweepJobs& jobs) {
   std::vector<Case> cases;
   std::vector<std::string> resolved(sweep.points.size());
   for (std::size_t i = 0; i < sweep.points.size(); ++i) {
@@ -93,59 +136,119 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir) {
   check_folder_unlocked(output_dir);
   fs::create_directories(output_dir, ec);
   if (ec) throw OutputError("cannot create output folder '" + output_dir + "': " + ec.message());
-  const FolderLock lock(output_dir);  // one sweep a folder; each point's run locks its own
-  const std::string table_path = output_dir + "/sweep.csv";
-  refuse_planted(table_path, fs::file_type::regular);
-  SweepTable table(sweep);
-  write_file_atomic(table_path, table.csv());
+  FolderLock lock(output_dir);  // one sweep a folder; each point's run locks its own
+  SweepOutputs outputs(sweep, output_dir);
+  outputs.write();
 
   int worst = exit_ok;
-  std::size_t skipped = 0, failed = 0;
+  std::size_t skipped = 0, failed = 0, ended = 0;
   const std::size_t n = sweep.points.size();
+  const auto tag = [&](std::size_t i) {
+    return "fdem sweep: [" + std::to_string(i + 1) + "/" + std::to_string(n) + "] " +
+           sweep.points[i].id;
+  };
+  const auto fail = [&](std::size_t i, int status, const std::string& why) {
+    std::fprintf(stderr, "%s: failed with exit status %d%s\n", tag(i).c_str(), status, why.c_str());
+    ++failed;
+  };
+  // The points to run; the others are recorded at once.
+  std::vector<std::size_t> to_run;
   for (std::size_t i = 0; i < n; ++i) {
-    if (interrupt_signal() != 0) {
-      std::fprintf(stderr, "fdem sweep: interrupted before point %s\n", sweep.points[i].id.c_str());
-      return exit_interrupted;
-    }
     const fs::path dir = fs::path(output_dir) / sweep.points[i].id;
-    const std::string tag = "fdem sweep: [" + std::to_string(i + 1) + "/" + std::to_string(n) +
-                            "] " + sweep.points[i].id;
-    int status = refused_point(dir);
-    Json summary = status == exit_ok ? read_summary(dir) : Json();
+    const int status = refused_point(dir);
+    const Json summary = status == exit_ok ? read_summary(dir) : Json();
     if (status != exit_ok) {
-      std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);
-      ++failed;
+      fail(i, status, "");
     } else if (finished(dir, summary, resolved[i])) {
-      std::fprintf(stderr, "%s: complete, skipped\n", tag.c_str());
+      std::fprintf(stderr, "%s: complete, skipped\n", tag(i).c_str());
       ++skipped;
     } else {
+      to_run.push_back(i);
+      continue;
+    }
+    worst = std::max(worst, status);
+    outputs.record(i, status, summary);
+    ++ended;
+  }
+  outputs.write();
+
+  const SweepJobs plan =
+      plan_sweep_jobs(jobs.jobs, jobs.threads, to_run.size(), default_thread_count());
+  if (const int processors = processors_available(); plan.jobs * plan.threads > processors)
+    std::fprintf(stderr,
+                 "fdem sweep: warning: %d jobs of %d threads are more than the %d processors "
+                 "this process may use; the points then wait for each other's threads\n",
+                 plan.jobs, plan.threads, processors);
+  if (!to_run.empty())
+    std::fprintf(stderr, "fdem sweep: %zu points to run, %d at once, on %d threads each\n",
+                 to_run.size(), plan.jobs, plan.threads);
+
+  PointProcesses processes;
+  std::vector<std::string> stopped;  // the points that a signal stopped: pending
+  std::size_t next = 0;
+  for (;;) {
+    while (stopped.empty() && interrupt_signal() == 0 && next < to_run.size() &&
+           processes.running() < std::size_t(plan.jobs)) {
+      const std::size_t i = to_run[next++];
+      const fs::path dir = fs::path(output_dir) / sweep.points[i].id;
       RunOptions options;
       options.output_dir = dir.string();
       options.resolved_toml = resolved[i];
       options.resume = resumable(dir, resolved[i]);
-      std::fprintf(stderr, "%s: %s\n", tag.c_str(),
+      options.threads = plan.threads;
+      options.quiet = plan.jobs > 1;  // J progress lines would overwrite each other
+      std::fprintf(stderr, "%s: %s\n", tag(i).c_str(),
                    options.resume ? "resuming from its checkpoint" : "running");
-      status = run_case(cases[i], options);
-      if (status == exit_interrupted) {
-        write_file_atomic(table_path, table.csv());
-        std::fprintf(stderr, "fdem sweep: interrupted at point %s; run the sweep again to resume\n",
-                     sweep.points[i].id.c_str());
-        return status;
-      }
-      // A point refused before it touched its folder leaves an earlier
-      // run's summary there, which is not this point's.
-      summary = read_text(dir / "case.resolved.toml") == resolved[i] ? read_summary(dir) : Json();
-      if (status != exit_ok) {
-        std::fprintf(stderr, "%s: failed with exit status %d\n", tag.c_str(), status);
-        ++failed;
-      }
+      const auto close_lock = [&] { lock.close_in_child(); };
+      const auto run = [&] { return run_case(cases[i], options); };
+      if (processes.start(i, close_lock, run)) continue;
+      fail(i, exit_internal, std::string(": cannot start its process: ") + std::strerror(errno));
+      worst = std::max(worst, int(exit_internal));
+      outputs.record(i, exit_internal, Json());
+      outputs.write();
+      ++ended;
     }
-    worst = std::max(worst, status);
-    table.record(i, status, summary);
-    write_file_atomic(table_path, table.csv());
+    if (processes.running() == 0) break;
+    const PointProcesses::Ended e = processes.wait_any();
+    const fs::path dir = fs::path(output_dir) / sweep.points[e.index].id;
+    if (e.status == exit_interrupted) {
+      // Stopped by a signal (the sweep's, or one sent to the point): the
+      // others get theirs, so that every point in flight saves its state.
+      stopped.push_back(sweep.points[e.index].id);
+      processes.stop(interrupt_signal() != 0 ? interrupt_signal() : SIGTERM);
+      continue;
+    }
+    // A point refused before it touched its folder leaves an earlier run's
+    // summary there, which is not this point's.
+    const Json summary =
+        read_text(dir / "case.resolved.toml") == resolved[e.index] ? read_summary(dir) : Json();
+    ++ended;
+    if (e.status != exit_ok) {
+      fail(e.index, e.status,
+           e.signal == 0 ? "" : std::string(" (its process ended by ") + strsignal(e.signal) + ")");
+    } else {
+      std::fprintf(stderr, "%s: complete in %.3g s; %zu of %zu points done\n",
+                   tag(e.index).c_str(), e.wall_s, ended, n);
+    }
+    worst = std::max(worst, e.status);
+    outputs.record(e.index, e.status, summary);
+    outputs.write();
+  }
+  if (!stopped.empty() || next < to_run.size()) {
+    outputs.write();
+    if (stopped.empty()) {
+      std::fprintf(stderr, "fdem sweep: interrupted before point %s\n",
+                   sweep.points[to_run[next]].id.c_str());
+    } else {
+      std::string names;
+      for (const std::string& id : stopped) names += (names.empty() ? "" : ", ") + id;
+      std::fprintf(stderr, "fdem sweep: interrupted at point%s %s; run the sweep again to resume\n",
+                   stopped.size() > 1 ? "s" : "", names.c_str());
+    }
+    return exit_interrupted;
   }
   std::fprintf(stderr, "fdem sweep: %zu points: %zu complete (%zu skipped), %zu failed; table %s\n",
-               n, n - failed, skipped, failed, table_path.c_str());
+               n, n - failed, skipped, failed, outputs.table_path().c_str());
   return worst;
 }
 

@@ -18,13 +18,13 @@ const Json* find(const Json& j, std::initializer_list<std::string> path) {
   return node;
 }
 
-/// The shortest decimal text that reads back to `value`.
-std::string shortest(double value) {
+}  // namespace
+
+std::string shortest_text(double value) {
   char buffer[32];
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
 }
 
-/// One CSV line; a field holding ',', '"' or a newline is quoted.
 std::string csv_line(const std::vector<std::string>& fields) {
   std::string line;
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -44,8 +44,6 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return line;
 }
 
-}  // namespace
-
 SweepTable::SweepTable(const Sweep& sweep) : sweep_(sweep), rows_(sweep.points.size()) {}
 
 void SweepTable::record(std::size_t index, int status, const Json& summary) {
@@ -54,7 +52,7 @@ void SweepTable::record(std::size_t index, int status, const Json& summary) {
   row.exit = std::to_string(status);
   row.cells.clear();
   const auto add = [&](const std::string& column, const Json* value) {
-    if (value && value->is_number()) row.cells.emplace_back(column, shortest(value->get<double>()));
+    if (value && value->is_number()) row.cells.emplace_back(column, shortest_text(value->get<double>()));
     if (value && value->is_string()) row.cells.emplace_back(column, value->get<std::string>());
   };
   const Json* sensors = find(summary, {"sensors"});

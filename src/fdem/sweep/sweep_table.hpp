@@ -10,6 +10,13 @@
 
 namespace fdem {
 
+/// The shortest decimal text that reads back to `value` bit for bit.
+std::string shortest_text(double value);
+
+/// One CSV line, newline included; a field holding ',', '"' or a newline is
+/// quoted (RFC 4180).
+std::string csv_line(const std::vector<std::string>& fields);
+
 /// The table of a sweep. Columns:
 /// - `point`: the point's id (its folder);
 /// - one per swept key path: the value's TOML text, empty where a point of
