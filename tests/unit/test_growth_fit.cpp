@@ -16,14 +16,15 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // t_{0.975, nu} against SciPy 1.10's scipy.stats.t.ppf(0.975, nu) (printed
-// to 17 digits). The bisection stops at 1e-13 relative and A&S 26.7.3-4 is
-// exact, so 1e-10 leaves only the round-off of the sums.
+// to 17 digits). A&S 26.7.3-4 is exact and the bisection stops at 1e-13
+// relative, but SciPy's ppf is not as close: its own cdf at its t_{0.975, 5}
+// reads 0.95 + 6e-11, which is t off by 4e-10 relative. Hence 1e-8.
 TEST(GrowthFit, StudentQuantilesMatchScipy) {
   const std::pair<std::size_t, double> scipy[] = {
       {1, 12.706204736432095}, {2, 4.302652729911275},  {3, 3.182446305284263},
       {4, 2.7764451051977987}, {5, 2.5705818366147395}, {10, 2.2281388519649385},
       {30, 2.0422724563012373}, {120, 1.9799304050527766}};
-  for (const auto& [nu, t] : scipy) EXPECT_NEAR(fdem::student_t_975(nu) / t, 1.0, 1e-10) << nu;
+  for (const auto& [nu, t] : scipy) EXPECT_NEAR(fdem::student_t_975(nu) / t, 1.0, 1e-8) << nu;
 }
 
 /// n amplitudes A_1 from 1e-9 to 1e-6 [m/s], equally spaced in log.
@@ -130,13 +131,14 @@ TEST(GrowthTable, CsvRowsAndGroupedFits) {
     const double a1 = std::stod(s.points[i].values[1]);
     table.record(i, i != 5, summary({{"s", {a1, 0.1 * a1 * a1}}, {"t", {2 * a1, a1}}}));
   }
-  // Each cell the shortest text of its double (python3: repr(0.1 * 1e-6 * 1e-6)).
+  // Each cell the shortest text of its double (std::to_chars: 1e-04, not
+  // 0.0001; the digits as python3 repr(0.1 * 1e-6 * 1e-6) gives them).
   EXPECT_EQ(table.csv(),
             "point,geometry.cracks.0.aperture,excitation.0.strain,s.vy.A1,s.vy.A2,t.vy.A1,"
             "t.vy.A2\n"
             "p0,0.0,1e-06,1e-06,9.999999999999999e-14,2e-06,1e-06\n"
             "p1,0.0,1e-05,1e-05,1.0000000000000003e-11,2e-05,1e-05\n"
-            "p2,0.0,0.0001,0.0001,1e-09,0.0002,0.0001\n"
+            "p2,0.0,0.0001,1e-04,1e-09,2e-04,1e-04\n"
             "p3,5e-08,1e-06,1e-06,9.999999999999999e-14,2e-06,1e-06\n"
             "p4,5e-08,1e-05,1e-05,1.0000000000000003e-11,2e-05,1e-05\n"
             "p5,5e-08,0.0001,,,,\n");

@@ -46,8 +46,9 @@ fs::path strain_sweep(const fs::path& dir, const std::string& set) {
 /// without its timings, sweep.csv without wall_s (docs/testing.md).
 Result compare_outputs(const fs::path& old_tree, const fs::path& new_tree) {
   const fs::path tool = fs::path(FDEM_README).parent_path() / "tools" / "compare_outputs.py";
-  return fdem::test::shell("/usr/bin/python3 " + tool.string() + " " + old_tree.string() + " " +
-                           new_tree.string() + " 1>&2");
+  // Its report (stdout) to the captured stderr.
+  return fdem::test::shell("{ /usr/bin/python3 " + tool.string() + " " + old_tree.string() + " " +
+                           new_tree.string() + " 1>&2; }");
 }
 
 const std::string kShort = "\"time.duration=1e-4\", \"output.fields_every=400\"";
@@ -129,7 +130,7 @@ TEST(SweepJobs, NoGrowthWithoutADriveAmplitude) {
   const fs::path dir = scratch("nogrowth");
   const fs::path file = dir / "sweep.toml";
   std::ofstream(file) << "base = \"" << (fs::path(FDEM_TEST_DATA) / "small_plate.toml").string()
-                      << "\"\n[grid]\n\"time.duration\" = [1e-6, 2e-6]\n";
+                      << "\"\n[grid]\n\"time.duration\" = [2e-5, 3e-5]\n";
   const Result r = fdem("sweep " + file.string() + " -o " + (dir / "out").string() + " --jobs 2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "sweep.csv"));
@@ -175,6 +176,7 @@ TEST(SweepJobs, InterruptedWithTwoInFlightResumesBoth) {
   ASSERT_EQ(serial.status, 0) << serial.err;
   const Result same = compare_outputs(dir / "serial", out);
   EXPECT_EQ(same.status, 0) << same.err;
+  EXPECT_NE(same.err.find(" 0 differ"), std::string::npos) << same.err;
 }
 
 // Bad --jobs and --threads values exit 2 naming the option.

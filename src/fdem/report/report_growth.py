@@ -13,7 +13,8 @@ import matplotlib.pyplot as plt
 from report_files import BadFile, read_json, read_text
 from report_figures import save_figure
 
-PANEL = (5.2, 3.9)  # inches: one panel and its legend beside it
+PANEL = (6.6, 3.8)  # inches: one panel and its legend beside it
+COLUMNS = 2  # panels side by side
 
 
 def read_growth_csv(path):
@@ -47,9 +48,10 @@ def amplitude(path, row, column):
 
 
 def group_title(group):
-    """The values that the group's points share, or "all points"."""
+    """The values that the group's points set besides the drive (a list's
+    point may leave a key to the base case), or "all points"."""
     fixed = group.get("fixed") or {}
-    return ", ".join(f"{k.split('.')[-1]} = {v or '(base)'}" for k, v in fixed.items()) \
+    return ", ".join(f"{k.split('.')[-1]} = {v}" for k, v in fixed.items() if v) \
         or "all points"
 
 
@@ -131,11 +133,15 @@ def growth_section(folder):
     sensors = list(dict.fromkeys(c.split(".vy.A")[0] for c in header if ".vy.A" in c))
     body = "<h2>Harmonic growth</h2>\n"
     groups = growth["groups"]
+    columns = max(min(len(groups), COLUMNS), 1)
+    rows_of_panels = max(math.ceil(len(groups) / columns), 1)
     for sensor in sensors:
-        fig, axes = plt.subplots(1, max(len(groups), 1), squeeze=False,
-                                 figsize=(PANEL[0] * max(len(groups), 1), PANEL[1]))
+        fig, axes = plt.subplots(rows_of_panels, columns, squeeze=False,
+                                 figsize=(PANEL[0] * columns, PANEL[1] * rows_of_panels))
+        for ax in axes.flat[len(groups):]:
+            ax.set_visible(False)
         drawn = False
-        for ax, group in zip(axes[0], groups):
+        for ax, group in zip(axes.flat, groups):
             fits = ((group.get("sensors") or {}).get(sensor) or {}).get("vy") or {}
             drawn |= growth_panel(ax, csv_path, rows, group, sensor, fits)
         fig.suptitle(f"{os.path.basename(os.path.abspath(folder))}: harmonics of {sensor}.vy "
