@@ -21,8 +21,8 @@ using Json = nlohmann::ordered_json;
 // reads 0.95 + 6e-11, which is t off by 4e-10 relative. Hence 1e-8.
 TEST(GrowthFit, StudentQuantilesMatchScipy) {
   const std::pair<std::size_t, double> scipy[] = {
-      {1, 12.706204736432095}, {2, 4.302652729911275},  {3, 3.182446305284263},
-      {4, 2.7764451051977987}, {5, 2.5705818366147395}, {10, 2.2281388519649385},
+      {1, 12.706204736432095},  {2, 4.302652729911275},   {3, 3.182446305284263},
+      {4, 2.7764451051977987},  {5, 2.5705818366147395},  {10, 2.2281388519649385},
       {30, 2.0422724563012373}, {120, 1.9799304050527766}};
   for (const auto& [nu, t] : scipy) EXPECT_NEAR(fdem::student_t_975(nu) / t, 1.0, 1e-8) << nu;
 }

@@ -13,7 +13,6 @@
 #include <sstream>
 
 #include "fdem/sweep/sweep_jobs.hpp"
-
 #include "support/run_fdem.hpp"
 #include "support/spawn_fdem.hpp"
 
@@ -21,9 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using fdem::test::Result;
 using fdem::test::fdem;
 using fdem::test::read;
+using fdem::test::Result;
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fdem::test::scratch_dir("fdem_sweep_jobs_" + name);
@@ -103,8 +102,7 @@ TEST(SweepJobs, TwoJobsWriteWhatOneJobWritesAndGrowthCsv) {
   std::istringstream growth(read(dir / "two" / "growth.csv"));
   std::string line;
   std::getline(growth, line);
-  EXPECT_EQ(line,
-            "point,excitation.0.strain,s.vy.A1,s.vy.A2,s.vy.A3,s.vy.A4,s.vy.A5");
+  EXPECT_EQ(line, "point,excitation.0.strain,s.vy.A1,s.vy.A2,s.vy.A3,s.vy.A4,s.vy.A5");
   const char* points[] = {"p000_strain=1e-05", "p001_strain=2e-05", "p002_strain=4e-05"};
   for (const char* point : points) {
     ASSERT_TRUE(std::getline(growth, line));

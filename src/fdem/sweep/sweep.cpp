@@ -11,9 +11,9 @@
 #include "fdem/core/execution_context.hpp"
 #include "fdem/core/interrupt.hpp"
 #include "fdem/io/atomic_file.hpp"
-#include "fdem/model/case_input.hpp"
 #include "fdem/io/folder_lock.hpp"
 #include "fdem/io/input_file.hpp"
+#include "fdem/model/case_input.hpp"
 #include "fdem/run/run_case.hpp"
 #include "fdem/sweep/growth_table.hpp"
 #include "fdem/sweep/point_processes.hpp"
@@ -227,8 +227,8 @@ int run_sweep(const Sweep& sweep, const std::string& output_dir, const SweepJobs
       fail(e.index, e.status,
            e.signal == 0 ? "" : std::string(" (its process ended by ") + strsignal(e.signal) + ")");
     } else {
-      std::fprintf(stderr, "%s: complete in %.3g s; %zu of %zu points done\n",
-                   tag(e.index).c_str(), e.wall_s, ended, n);
+      std::fprintf(stderr, "%s: complete in %.3g s; %zu of %zu points done\n", tag(e.index).c_str(),
+                   e.wall_s, ended, n);
     }
     worst = std::max(worst, e.status);
     outputs.record(e.index, e.status, summary);

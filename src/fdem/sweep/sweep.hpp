@@ -18,12 +18,11 @@ namespace fdem {
 ///   (PointProcesses) on `options.threads` threads; with more than one job
 ///   the points print no progress line of their own, and the sweep says
 ///   each point's end. The points' folders hold what a serial sweep writes
-///   (a run's outputs do not depend on its threads). A point is skipped, and said to be on stderr, when its
-///   folder holds a summary.json with "complete": true and a
-///   case.resolved.toml equal to the point's resolved case. A point whose
-///   folder holds a checkpoint of that resolved case resumes from it (a
-///   refused checkpoint fails the point with exit status 2, naming the
-///   file); any other point's folder is emptied first, then run.
+///   (a run's outputs do not depend on its threads). A point is skipped, and said to be on stderr,
+///   when its folder holds a summary.json with "complete": true and a case.resolved.toml equal to
+///   the point's resolved case. A point whose folder holds a checkpoint of that resolved case
+///   resumes from it (a refused checkpoint fails the point with exit status 2, naming the file);
+///   any other point's folder is emptied first, then run.
 /// - After SIGINT or SIGTERM no point starts, each running point gets the
 ///   signal once (and a point that a signal stopped stops the others so),
 ///   writes its checkpoint and stays pending; the table is written and the

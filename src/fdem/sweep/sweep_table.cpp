@@ -52,7 +52,8 @@ void SweepTable::record(std::size_t index, int status, const Json& summary) {
   row.exit = std::to_string(status);
   row.cells.clear();
   const auto add = [&](const std::string& column, const Json* value) {
-    if (value && value->is_number()) row.cells.emplace_back(column, shortest_text(value->get<double>()));
+    if (value && value->is_number())
+      row.cells.emplace_back(column, shortest_text(value->get<double>()));
     if (value && value->is_string()) row.cells.emplace_back(column, value->get<std::string>());
   };
   const Json* sensors = find(summary, {"sensors"});
