@@ -146,13 +146,15 @@ struct SensorLineSpec {
 /// `[analysis]`: the spectrum window and the harmonics (SPEC 3.2, 3.3).
 struct AnalysisSpec {
   /// [t0, t1] [s], 0 <= t0 < t1 <= time.duration; the samples with
-  /// t0 <= t < t1 are analysed. The reader fills [0, time.duration] when absent.
+  /// t0 <= t < t1 are analysed. The reader fills default_analysis_window()
+  /// when absent, and sets window_default.
   std::array<double, 2> window = {0.0, 0.0};
+  bool window_default = false;  ///< the window is the reader's default
   /// f [Hz], > 0; the reader fills the first excitation's frequency when
   /// absent. Empty (no key, no excitation): spectra but no harmonics.
   std::optional<double> fundamental;
   int harmonics = 5;                  ///< n of A_1..A_n at k f, >= 1
-  std::string taper = "rectangular";  ///< "rectangular" (the paper's) or "hann"
+  std::string taper = "hann";  ///< "hann" or "rectangular" (the paper's)
   /// f_m [Hz], > 0: the sidebands f +- k f_m and the modulation index of a
   /// two-tone drive (written to case.resolved.toml only when given).
   std::optional<double> modulation_frequency;
@@ -164,6 +166,15 @@ struct OutputSpec {
   /// [t0, t1] [s]: snapshots only at t0 <= t < t1 (the paper's Fig. 5 shows
   /// one cycle); the reader fills [0, time.duration] when absent.
   std::array<double, 2> fields_window = {0.0, 0.0};
+  /// Requested snapshot times [s], increasing, inside fields_window; each
+  /// written at the first step at or after it (written to
+  /// case.resolved.toml only when given). Excludes fields_every and
+  /// fields_period.
+  std::optional<std::vector<double>> fields_times;
+  /// T [s] > 0: a snapshot at fields_window[0] + k T for every k with
+  /// t < fields_window[1], each at the first step at or after it (written
+  /// only when given). Excludes fields_every and fields_times.
+  std::optional<double> fields_period;
   int energy_every = 50;  ///< steps between energy.csv rows
   double checkpoint_every = 300.0;  ///< wall time between checkpoints [s], 0 = only at the end
 };

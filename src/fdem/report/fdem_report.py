@@ -95,6 +95,7 @@ from report_files import (
     WINDOW,
 )
 from report_lines import sensor_line_figures
+from report_growth import growth_section
 from report_figures import (
     crack_figures,
     fields_figure,
@@ -275,7 +276,11 @@ def perform(task):
         drawn = draw_run_figure(run, key, arg)
     else:
         _, folder, key, arg = task
-        drawn = draw_sweep_figure(SWEEPS[folder], key, arg)
+        sweep = SWEEPS[folder]
+        if key == "growth":  # the harmonic growth (report_growth.py): its own HTML
+            drawn = [growth_section(folder)]
+        else:
+            drawn = draw_sweep_figure(sweep, key, arg)
     return drawn, {f: r.skipped for f, r in RUNS.items() if r.skipped}
 
 
@@ -314,7 +319,7 @@ SWEEPS = {}
 def sweep_tasks(sweep):
     """The sweep's own figures: the spectra of every point (Fig. 9), the
     snapshots (Fig. 5, report_figures.sweep_fields_figure), the paper's layouts."""
-    keys = [("spectra", None), ("fields", None)] + sweep_figure_tasks(sweep)
+    keys = [("spectra", None), ("fields", None), ("growth", None)] + sweep_figure_tasks(sweep)
     return [(f"{sweep.name}/{key}" + (f" {arg}" if arg is not None else ""),
              ("sweep", sweep.folder, key, arg)) for key, arg in keys]
 

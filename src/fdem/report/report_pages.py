@@ -41,7 +41,7 @@ CAPTIONS = {
     "fields": "Fig. 5. \u201cEvolution of y-velocity within an excitation cycle T for (a) intact "
               "model and (b) model with a closed horizontal crack\u201d.",
 }
-ORDER = ["fig04", "fields", "fig06_08", "spectra", "fig10_11", "fig12_13"]  # the paper's
+ORDER = ["fig04", "fields", "fig06_08", "spectra", "fig10_11", "fig12_13", "growth"]  # the paper's
 STYLE = ("body{font-family:sans-serif;margin:2em;max-width:1400px}"
          "img{max-width:100%;display:block;margin:1em 0}"
          "figure{display:flex;gap:1.5em;align-items:flex-start;margin:1em 0}"
@@ -159,6 +159,8 @@ def sweep_page(sweep, drawn, up, siblings):
         for f in figures:
             if f and key == "fields":  # sweep_fields_figure's own HTML
                 body += f"<figure>{f.strip()}<figcaption>{caption}</figcaption></figure>\n"
+            elif f and key == "growth":  # growth_section's own HTML
+                body += f
             elif f:
                 body += figure_html(f, caption)
     labels = {os.path.basename(run.folder): label for label, _, run in sweep.points}
