@@ -163,6 +163,15 @@ def last_periods(run):
     return t[keep], v[keep]
 
 
+def decibel_panel(ax, run, color="C0"):
+    """The sensor's spectrum in dB re A1 with its noise floor, A2/A1 above."""
+    spectrum = first_spectrum(run)
+    if spectrum is not None and run.fundamental:
+        floor = plot_decibels(ax, *spectrum, run.fundamental, run.harmonics, color)
+        mark_harmonics(ax, run.fundamental, run.harmonics)
+        ax.set_title(f"A2/A1 = {ratio(run):.3g}, floor {floor:.0f} dB", fontsize=8, pad=14)
+
+
 def models_figure(sweep, column):
     """Figs. 6-8: for one drive, the sensor's v_y over the last periods (the
     intact model's overlaid in grey) above its spectrum in dB re A1 with the
@@ -186,12 +195,7 @@ def models_figure(sweep, column):
             if reference is not None and intact[1] is not run:
                 axes[0, c].legend(fontsize=7, loc="lower left")
         axes[0, c].set_title(models[c] if len(points) == len(models) else label, fontsize=9)
-        spectrum = first_spectrum(run)
-        if spectrum is not None and run.fundamental:
-            floor = plot_decibels(axes[1, c], *spectrum, run.fundamental, run.harmonics, color)
-            mark_harmonics(axes[1, c], run.fundamental, run.harmonics)
-            axes[1, c].set_title(f"A2/A1 = {ratio(run):.3g}, floor {floor:.0f} dB", fontsize=8,
-                                 pad=14)
+        decibel_panel(axes[1, c], run, color)
     axes[0, 0].set_ylabel("v_y at the sensor [m/s]")
     axes[1, 0].set_ylabel("|V_y| [dB re A1]")
     fig.suptitle(f"{sweep.name}: {DRIVE_LABELS[drive]}; the last {ZOOM_PERIODS} "
@@ -221,12 +225,7 @@ def drives_figure(sweep, crack):
             axes[row, c].grid(True, alpha=0.3)
         draw_forces(axes[2:4, c], run, t, data, zoom)
         axes[0, c].set_title(label, fontsize=9)
-        spectrum = first_spectrum(run)
-        if spectrum is not None and run.fundamental:
-            floor = plot_decibels(axes[4, c], *spectrum, run.fundamental, run.harmonics)
-            mark_harmonics(axes[4, c], run.fundamental, run.harmonics)
-            axes[4, c].set_title(f"A2/A1 = {ratio(run):.3g}, floor {floor:.0f} dB", fontsize=8,
-                                 pad=14)
+        decibel_panel(axes[4, c], run)
         for row in range(4):
             axes[row, c].set_xlabel("t [ms]", fontsize=8)
     axes[3, -1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
