@@ -48,12 +48,15 @@ TEST(Report, RunFolderGetsEveryFigureAndAnIndex) {
   r = fdem("report " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string index = read(out / "index.html");
-  for (const char* figure : {"traces.png", "spectrum.png", "crack_crack.png",
+  for (const char* figure : {"geometry.png", "traces.png", "spectrum.png", "crack_crack.png",
                              "crack_crack_forces.png", "crack_crack_harmonics.png", "fields.png"}) {
     EXPECT_GT(fs::file_size(out / "figures" / figure), 10000u) << figure;
     EXPECT_NE(index.find(std::string("figures/") + figure), std::string::npos) << figure;
   }
-  EXPECT_NE(index.find("sensors.s.vy.window_peak"), std::string::npos);
+  EXPECT_NE(index.find("sensors.s.vy.window_peak [m/s]"), std::string::npos);
+  EXPECT_NE(index.find("Fig. 3."), std::string::npos);  // the geometry beside the paper's caption
+  for (const char* python : {">True<", ">False<", ">None<"})
+    EXPECT_EQ(index.find(python), std::string::npos) << python;
 }
 
 // Without spectrum.csv the script computes the spectrum from sensors.csv.
@@ -63,7 +66,7 @@ TEST(Report, SpectrumWithoutSpectrumCsv) {
   Result r = fdem("run " + kSmall + " --quiet -o " + out.string() + " --set time.duration=2e-5");
   ASSERT_EQ(r.status, 0) << r.err;
   fs::remove(out / "spectrum.csv");
-  r = fdem("report " + out.string());
+  r = fdem("report --jobs 1 " + out.string());  // in one process
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(fs::file_size(out / "figures" / "spectrum.png"), 10000u);
   EXPECT_FALSE(fs::exists(out / "figures" / "fields.png"));
@@ -92,6 +95,11 @@ TEST(Report, SweepFolderGetsAllSpectraAndTheTable) {
   EXPECT_NE(index.find("figures/fields.png"), std::string::npos);
   EXPECT_NE(index.find("p001_strain=1e-05/index.html"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "p001_strain=1e-05" / "figures" / "spectrum.png"));
+  // A point's page: titled with its swept value, linked up to the sweep and across.
+  const std::string point = read(out / "p001_strain=1e-05" / "index.html");
+  EXPECT_NE(point.find("\u03b5 = 1e-05"), std::string::npos);
+  EXPECT_NE(point.find("href='../index.html'"), std::string::npos);
+  EXPECT_NE(point.find("href='../p000_strain=1e-06/index.html'"), std::string::npos);
 
   r = fdem("report " + (dir / "all").string());
   ASSERT_EQ(r.status, 0) << r.err;

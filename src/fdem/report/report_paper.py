@@ -22,7 +22,7 @@ from report_style import crack_title, distinct_colors, point_label
 
 DRIVE_LABELS = {}  # drive value -> its words ("\u03b5 = 1e-08, A_d = 5e-07 mm")
 
-DRIVES = ("displacement_amplitude", "velocity_amplitude")
+DRIVES = ("displacement_amplitude", "velocity_amplitude", "strain")
 
 
 def drive_key(sweep):

@@ -105,7 +105,8 @@ def point_label(keys, values, height=None):
     "eps = 1e-08 (A_d = 5e-07 mm)" (eq. 6 of the paper: A_d = H eps), others
     as "name = value unit"."""
     parts = []
-    drives = [(k, v) for k, v in zip(keys, values) if k.split(".")[-1].endswith("_amplitude")]
+    drives = [(k, v) for k, v in zip(keys, values)
+              if k.split(".")[-1].endswith("_amplitude") or k.split(".")[-1] == "strain"]
     for key, text in [(k, v) for k, v in zip(keys, values) if (k, v) not in drives] + drives:
         if text == "":
             continue
@@ -115,7 +116,9 @@ def point_label(keys, values, height=None):
             if text in ("false", "0"):
                 parts.insert(0, "intact")
             continue
-        if last == "displacement_amplitude" and x is not None:
+        if last == "strain" and x is not None:
+            parts.append(f"\u03b5 = {x:.2g}")
+        elif last == "displacement_amplitude" and x is not None:
             strain = f"\u03b5 = {x / height:.2g}, " if height else ""
             parts.append(f"{strain}A_d = {x * 1e3:.2g} mm")
         elif last == "velocity_amplitude" and x is not None:
