@@ -26,7 +26,7 @@ endforeach()
 # fdem report's helpers (noise floor, positions along a crack, colours,
 # tables): Python's unittest, with Debian's numpy and matplotlib.
 add_test(NAME Report.PythonHelpers
-         COMMAND /usr/bin/python3 -B -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_helpers.py)
+         COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_helpers.py)
 add_test(NAME Architecture.IncludeRules
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
 

@@ -1,5 +1,5 @@
 """Unit tests of fdem report's helpers (src/fdem/report), run by ctest as
-Report.PythonHelpers: /usr/bin/python3 -B -m unittest (stdlib only)."""
+Report.PythonHelpers: /usr/bin/python3 -B test_report_helpers.py (unittest, stdlib only)."""
 import itertools
 import math
 import os
