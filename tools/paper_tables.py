@@ -117,15 +117,16 @@ def fig10_11(out, folder, title):
               f"{fmt(c['FN_max'])} | {fmt(ratio)} | {fmt(worst_sample_ratio(sweep, row['point']))} | "
               f"{fmt(h[1] / h[0])} |")
     print(f"\n{title}, over the analysis window only\n")
-    print("| A_d [mm] | contact duty cycle | mean aperture [nm] | F_T/F_N max | "
-          "sum F_T / sum F_N | beta' [s/m] | beta |")
-    print("|---|---|---|---|---|---|---|")
+    print("| A_d [mm] | contact duty cycle | mean aperture [nm] | F_T max / F_N max | "
+          "max F_T/F_N of a sample | sum F_T / sum F_N | beta' [s/m] | beta |")
+    print("|---|---|---|---|---|---|---|---|")
     for row in rows:
         s = summary(sweep, row["point"])
         c = s["cracks"]["crack"]
         vy = s["sensors"]["sensor"]["vy"]
         print(f"| {float(row['excitation.0.displacement_amplitude']) * 1e3:g} | "
               f"{fmt(c['contact_duty_cycle'])} | {fmt(c['mean_aperture'] * 1e9)} | "
+              f"{fmt_or_dash(c['FT_max_over_FN_max_window'])} | "
               f"{fmt_or_dash(c['FT_over_FN_window_max'])} | "
               f"{fmt_or_dash(c['FT_over_FN_window_integral'])} | "
               f"{fmt(vy['beta_prime'])} | {fmt(vy['beta'])} |")

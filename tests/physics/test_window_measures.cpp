@@ -129,8 +129,8 @@ std::vector<std::vector<double>> csv_rows(const fs::path& file) {
 // The crack's window measures, recomputed here from crack_mid.csv's rows
 // inside the window (t0 <= t < t1; the file holds every digit, %.17g, so
 // the sums agree to round-off: 1e-12 relative): the mean aperture and each
-// pair's, the contact duty cycle (rows with FN > 0), the largest FT / FN
-// and the ratio of the window sums. The small cracked plate claps: 4
+// pair's, the contact duty cycle (rows with FN > 0), the largest FT / FN,
+// the ratio of the window sums, and the window's peaks of FN and FT. The small cracked plate claps: 4
 // periods, the last 2 analysed.
 TEST(CrackWindowMeasures, MatchTheMonitorFile) {
   const fs::path out = test::scratch_dir("fdem_crack_window");
@@ -143,7 +143,7 @@ TEST(CrackWindowMeasures, MatchTheMonitorFile) {
   EXPECT_NEAR(window[0], 20e-6, 1e-18);
   const std::size_t pairs = 5;
   std::vector<double> mean(pairs, 0.0);
-  double fn_sum = 0, ft_sum = 0, ratio = 0;
+  double fn_sum = 0, ft_sum = 0, ratio = 0, fn_max = 0, ft_max = 0;
   std::size_t rows = 0, touching = 0;
   for (const auto& row : csv_rows(out / "crack_mid.csv")) {
     if (row[0] < window[0] - 1e-15 || row[0] >= window[1] - 1e-15) continue;
@@ -152,6 +152,8 @@ TEST(CrackWindowMeasures, MatchTheMonitorFile) {
     const double fn = row[1 + 2 * pairs], ft = row[2 + 2 * pairs];
     fn_sum += fn;
     ft_sum += ft;
+    fn_max = std::max(fn_max, fn);
+    ft_max = std::max(ft_max, ft);
     if (fn > 0) {
       ++touching;
       ratio = std::max(ratio, ft / fn);
@@ -173,6 +175,10 @@ TEST(CrackWindowMeasures, MatchTheMonitorFile) {
   EXPECT_NEAR(crack["FT_over_FN_window_max"].get<double>(), ratio, 1e-12 * ratio);
   EXPECT_NEAR(crack["FT_over_FN_window_integral"].get<double>(), ft_sum / fn_sum,
               1e-12 * ft_sum / fn_sum);
+  EXPECT_EQ(crack["FN_window_max"].get<double>(), fn_max);
+  EXPECT_EQ(crack["FT_window_max"].get<double>(), ft_max);
+  EXPECT_NEAR(crack["FT_max_over_FN_max_window"].get<double>(), ft_max / fn_max,
+              1e-12 * ft_max / fn_max);
   EXPECT_LE(crack["FT_over_FN_window_max"].get<double>(), crack["FT_over_FN_max"].get<double>());
   EXPECT_TRUE(crack["aperture_measures"][0]["beta_prime"].is_number());
   EXPECT_TRUE(crack["slip_measures"][0]["subharmonic"].is_number());

@@ -162,6 +162,8 @@ CrackMonitor::WindowMeasures CrackMonitor::window_measures() const {
   for (std::size_t k = 0; k < samples; ++k) {
     fn_sum += fn[k];
     ft_sum += ft[k];
+    m.fn_max = std::max(m.fn_max, fn[k]);
+    m.ft_max = std::max(m.ft_max, ft[k]);
     if (fn[k] > 0) {
       ++touching;
       ratio_max = std::max(ratio_max, ft[k] / fn[k]);

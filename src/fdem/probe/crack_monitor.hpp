@@ -86,6 +86,9 @@ class CrackMonitor : public StepObserver {
     /// window integrals sum FT / sum FN (uniform samples: the integrals'
     /// ratio); NaN when FN is 0 throughout.
     double ft_over_fn_max = 0, ft_over_fn_integral = 0;
+    /// The largest FN and FT over the samples [N/m] (the paper's Fig. 10
+    /// compares F_T with F_N by their peaks).
+    double fn_max = 0, ft_max = 0;
   };
   WindowMeasures window_measures() const;
   /// Writes the maxima, the window samples and the length of the CSV file

@@ -110,6 +110,10 @@ Json crack_summary(const Case& c, const RunState& r, std::size_t i) {
     crack["contact_duty_cycle"] = w.contact_duty_cycle;
     crack["FT_over_FN_window_max"] = w.ft_over_fn_max;
     crack["FT_over_FN_window_integral"] = w.ft_over_fn_integral;
+    crack["FN_window_max"] = w.fn_max;
+    crack["FT_window_max"] = w.ft_max;
+    crack["FT_max_over_FN_max_window"] =
+        w.fn_max > 0 ? Json(w.ft_max / w.fn_max) : Json();
   }
   if (r.analysis && c.analysis.fundamental) {
     const RunAnalysis::Crack& a = r.analysis->cracks[i];
