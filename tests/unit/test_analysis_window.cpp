@@ -27,6 +27,9 @@ TEST(DefaultAnalysisWindow, IsTheLastWholePeriodsOfTheSecondHalf) {
   EXPECT_EQ(default_window_periods(0.615e-3, 100e3), 30);
   // 1.5 periods: no whole period in the second half, so the last one.
   EXPECT_NEAR(window(15e-6, 100e3)[0], 5e-6, 1e-18);
+  // The start is written as its decimal: 3e-5 - 1e-5 is 2e-05, not the
+  // binary difference 1.9999999999999998e-05 (sweep_small's window).
+  EXPECT_EQ(window(30e-6, 100e3)[0], 2e-5);
   EXPECT_EQ(default_window_periods(15e-6, 100e3), 1);
   // Shorter than a period, or no fundamental: the whole run.
   EXPECT_EQ(window(6e-6, 100e3), (Window{0.0, 6e-6}));
@@ -61,7 +64,7 @@ TEST(AnalysisNotes, AnnounceTheDefaultWindowAndItsRule) {
   const auto short_run = analysis_notes(analysed_case(15e-6, "hann", true), 1e-8);
   EXPECT_TRUE(says(short_run, "start-up"));
   // Its one period is too few for the Hann taper: 2 f is in the main lobe.
-  EXPECT_TRUE(says(short_run, "holds 1 periods of 1e+05 Hz: the Hann taper")) << short_run.back();
+  EXPECT_TRUE(says(short_run, "holds 1 periods of 1e+05 Hz, fewer than 3: the Hann taper")) << short_run.back();
   EXPECT_TRUE(analysis_notes(analysed_case(0.6e-3, "hann", false), 1e-8).empty());
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace fdem {
 
@@ -18,7 +20,13 @@ long long default_window_periods(double duration, std::optional<double> fundamen
 std::array<double, 2> default_analysis_window(double duration, std::optional<double> fundamental) {
   const long long k = default_window_periods(duration, fundamental);
   if (k < 1) return {0.0, duration};
-  return {std::max(0.0, duration - double(k) / *fundamental), duration};
+  // To 12 digits: D - K T in binary is 1.9999999999999998e-05 where the
+  // decimal is 2e-05; 12 digits move t0 by under 1e-12 of itself, far inside
+  // the window's edge tolerance of 1e-9 of a sample (sample_window.hpp).
+  const double start = std::max(0.0, duration - double(k) / *fundamental);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", start);
+  return {std::strtod(text, nullptr), duration};
 }
 
 }  // namespace fdem

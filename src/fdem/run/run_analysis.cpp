@@ -128,11 +128,11 @@ std::vector<std::string> analysis_notes(const Case& c, double dt) {
   if (a.taper == "hann" && periods < kHannPeriods) {
     char text[400];
     std::snprintf(text, sizeof text,
-                  "warning: analysis.window %s holds %.3g periods of %s Hz: the Hann taper "
-                  "spreads a line over 4 bins of 1/%.3g of f, so under %d periods the "
-                  "fundamental leaks into 2 f; lengthen the run (or the window)",
-                  window.c_str(), periods, format_toml_number(*a.fundamental).c_str(), periods,
-                  kHannPeriods);
+                  "warning: analysis.window %s holds %.3g periods of %s Hz, fewer than %d: "
+                  "the Hann taper widens each line to -+2 bins (-+2 f / %.3g), so the "
+                  "fundamental leaks into 2 f; lengthen the run or the window",
+                  window.c_str(), periods, format_toml_number(*a.fundamental).c_str(),
+                  kHannPeriods, periods);
     notes.push_back(text);
   }
   if (a.taper == "rectangular") {
