@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt
 
 from report_files import BadFile, read_json, read_text
 from report_figures import save_figure
+from report_style import point_label
 
 PANEL = (6.6, 3.8)  # inches: one panel and its legend beside it
 COLUMNS = 2  # panels side by side
@@ -51,8 +52,7 @@ def group_title(group):
     """The values that the group's points set besides the drive (a list's
     point may leave a key to the base case), or "all points"."""
     fixed = group.get("fixed") or {}
-    return ", ".join(f"{k.split('.')[-1]} = {v}" for k, v in fixed.items() if v) \
-        or "all points"
+    return point_label(list(fixed), list(fixed.values())) or "all points"
 
 
 def slope_text(fit, against):
