@@ -144,8 +144,9 @@ def growth_section(folder):
         for ax, group in zip(axes.flat, groups):
             fits = ((group.get("sensors") or {}).get(sensor) or {}).get("vy") or {}
             drawn |= growth_panel(ax, csv_path, rows, group, sensor, fits)
+        # Two lines: a one-panel figure is narrower than the title on one.
         fig.suptitle(f"{os.path.basename(os.path.abspath(folder))}: harmonics of {sensor}.vy "
-                     f"against A1 as {growth.get('drive', 'the drive')} varies", fontsize=10)
+                     f"against A1\nas {growth.get('drive', 'the drive')} varies", fontsize=10)
         fig.tight_layout()
         name = f"growth_{sensor}.png"
         if drawn:
