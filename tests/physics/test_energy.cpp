@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -76,12 +77,17 @@ TEST(Energy, UndampedDriftBelowOneTenthPercentOver20Periods) {
   }
 }
 
-/// Drives the strip's top at 100 kHz with damping of one kind, returns the
-/// largest balance error after the first period and the dissipated fraction.
-std::pair<double, double> driven_balance(double eta, double alpha) {
+/// Drives the strip's top at 100 kHz with damping of one kind (the
+/// viscosities eta_b, eta_s when given), returns the largest balance error
+/// after the first period and the dissipated fraction.
+std::pair<double, double> driven_balance(double eta, double alpha,
+                                         std::optional<double> bulk = std::nullopt,
+                                         std::optional<double> shear = std::nullopt) {
   Case c = strip_case("munjiza");
   c.material.viscous_damping = eta;
   c.material.mass_damping = alpha;
+  c.material.bulk_viscosity = bulk;
+  c.material.shear_viscosity = shear;
   ExcitationSpec ex;
   ex.boundary = "top";
   ex.velocity_amplitude = 0.05;
@@ -108,6 +114,24 @@ TEST(Energy, ViscousDampingBalanceClosesWithinOnePercent) {
   EXPECT_LT(error, 0.01);
   EXPECT_GT(dissipated, 0.1);
   RecordProperty("viscous_balance_error", std::to_string(error));
+}
+
+// The bulk/shear split (issue 17): the ledger counts sigma_v : D =
+// eta_b (tr D)^2 / 2 + eta_s dev D : dev D. The driven strip (free sides,
+// uniaxial stress: D = diag(-nu e', e'), both parts of D nonzero) with a
+// shear-only and a bulk-only viscosity: each balance within the same 1% as
+// eta D, each dissipating a substantial and a different share. Counting
+// eta D:D with either viscosity instead breaks the balance by 10% or more.
+TEST(Energy, SplitViscosityBalanceClosesWithinOnePercent) {
+  const auto [shear_error, shear_dissipated] = driven_balance(0.0, 0.0, 0.0, 4000.0);
+  const auto [bulk_error, bulk_dissipated] = driven_balance(0.0, 0.0, 4000.0, 0.0);
+  EXPECT_LT(shear_error, 0.01);
+  EXPECT_LT(bulk_error, 0.01);
+  EXPECT_GT(shear_dissipated, 0.1);
+  EXPECT_GT(bulk_dissipated, 0.02);
+  EXPECT_GT(std::abs(shear_dissipated - bulk_dissipated), 0.1 * shear_dissipated);
+  RecordProperty("shear_only_balance_error", std::to_string(shear_error));
+  RecordProperty("bulk_only_balance_error", std::to_string(bulk_error));
 }
 
 TEST(Energy, MassDampingBalanceClosesWithinOnePercent) {

@@ -54,7 +54,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 auto fields(const GeometrySpec& g) { return std::tie(g.width, g.height, g.mesh_size, g.mesh); }
 auto fields(const MaterialSpec& m) {
   return std::tie(m.law, m.plane, m.density, m.youngs_modulus, m.poisson_ratio, m.viscous_damping,
-                  m.mass_damping);
+                  m.mass_damping, m.bulk_viscosity, m.shear_viscosity);
 }
 auto fields(const ExcitationSpec& e) {
   return std::tie(e.boundary, e.type, e.component, e.waveform, e.frequency, e.strain,
@@ -295,6 +295,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadSnippet{"density_negative", "[material]\ndensity = -1.0\n", "material.density"},
         BadSnippet{"density_nan", "[material]\ndensity = nan\n", "material.density"},
         BadSnippet{"youngs_zero", "[material]\nyoungs_modulus = 0\n", "material.youngs_modulus"},
+        BadSnippet{"bulk_viscosity_negative", "[material]\nbulk_viscosity = -1.0\n",
+                   "material.bulk_viscosity: must be finite and >= 0"},
+        BadSnippet{"shear_viscosity_negative", "[material]\nshear_viscosity = -1e-9\n",
+                   "material.shear_viscosity: must be finite and >= 0"},
+        BadSnippet{"shear_viscosity_inf", "[material]\nshear_viscosity = inf\n",
+                   "material.shear_viscosity"},
         BadSnippet{"poisson_half", "[material]\npoisson_ratio = 0.5\n", "material.poisson_ratio"},
         BadSnippet{"poisson_minus_one", "[material]\npoisson_ratio = -1\n",
                    "material.poisson_ratio"},
@@ -638,6 +644,22 @@ INSTANTIATE_TEST_SUITE_P(CaseReader, BadOverride,
                                            "sensors.0.name.x=1", "excitation.0.strain.2=1"));
 
 // ---- resolved TOML --------------------------------------------------------------
+
+// The split viscosities are optional: absent, nothing is resolved (so a case
+// without them keeps its case.resolved.toml byte for byte); given, they are.
+TEST(CaseReader, ViscositySplitIsResolvedOnlyWhenGiven) {
+  std::string resolved;
+  const Case absent = parse(minimal, {}, &resolved);
+  EXPECT_FALSE(absent.material.bulk_viscosity.has_value());
+  EXPECT_FALSE(absent.material.shear_viscosity.has_value());
+  EXPECT_EQ(resolved.find("viscosity"), std::string::npos) << resolved;
+  const Case given = parse(minimal, {"material.bulk_viscosity=0", "material.shear_viscosity=3e3"},
+                           &resolved);
+  EXPECT_EQ(given.material.bulk_viscosity, 0.0);
+  EXPECT_EQ(given.material.shear_viscosity, 3e3);
+  EXPECT_NE(resolved.find("bulk_viscosity = 0.0\n"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("shear_viscosity = 3000.0\n"), std::string::npos) << resolved;
+}
 
 TEST(CaseReader, ResolvedRoundTripsExactly) {
   // Every key given, with values whose decimal forms are awkward.

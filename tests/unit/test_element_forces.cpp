@@ -157,6 +157,44 @@ TEST(PatchTest, MunjizaUniformFiniteStrainGivesExactStressAndBalancedNodes) {
   EXPECT_EQ(interior, 49);
 }
 
+// The bulk/shear split of the viscous stress (issue 17) on a uniform rate
+// of deformation v = L X with u = 0 (F = I, so D = sym L in both laws):
+// sigma_v = eta_b (tr D / 2) I + eta_s dev D in every element, and the
+// pass's power is the plate's area times sigma_v : D. Rounding only: the
+// stress is a few operations on exact inputs (1e-12 of its scale).
+TEST(ViscousSplit, UniformRateGivesSplitStressAndPower) {
+  const Mesh m = irregular_square();
+  ElasticConstants c = steel_like();
+  c.bulk_viscosity = 5000.0;
+  c.shear_viscosity = 1500.0;
+  const double l[4] = {30.0, -12.0, 4.0, -70.0};  // dF/dt [1/s]
+  const double dxx = l[0], dyy = l[3], dxy = 0.5 * (l[1] + l[2]);
+  const double p = 0.5 * (dxx + dyy), q = 0.5 * (dxx - dyy);
+  const double ref[3] = {5000.0 * p + 1500.0 * q, 5000.0 * p - 1500.0 * q, 1500.0 * dxy};
+  const double power = 5000.0 * (dxx + dyy) * (dxx + dyy) / 2 + 1500.0 * (2 * q * q + 2 * dxy * dxy);
+  const std::vector<double> v = uniform_gradient(m, l), u(v.size(), 0.0);
+  const ElementSet s = make_element_set(m);
+  const double scale = std::abs(ref[0]) + std::abs(ref[1]) + std::abs(ref[2]);
+  std::vector<double> stress, f;
+  element_stresses<MunjizaLaw>(s, c, u.data(), v.data(), stress);
+  for (std::size_t e = 0; e < m.element_count(); ++e)
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(stress[3 * e + k], ref[k], 1e-12 * scale) << e;
+  element_stresses<LinearLaw>(s, c, u.data(), v.data(), stress);
+  for (std::size_t e = 0; e < m.element_count(); ++e)
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(stress[3 * e + k], ref[k], 1e-12 * scale) << e;
+  const double area = 1e-4;  // the 1 cm square
+  EXPECT_NEAR(node_forces<MunjizaLaw>(s, c, u, v, f).damping_power, area * power,
+              1e-12 * area * power);
+  EXPECT_NEAR(node_forces<LinearLaw>(s, c, u, v, f).damping_power, area * power,
+              1e-12 * area * power);
+  // Equal viscosities: eta D.
+  c.bulk_viscosity = c.shear_viscosity;
+  element_stresses<MunjizaLaw>(s, c, u.data(), v.data(), stress);
+  EXPECT_NEAR(stress[0], 1500.0 * dxx, 1e-12 * scale);
+  EXPECT_NEAR(stress[1], 1500.0 * dyy, 1e-12 * scale);
+  EXPECT_NEAR(stress[2], 1500.0 * dxy, 1e-12 * scale);
+}
+
 TEST(PatchTest, LinearUniformStrainGivesHookeStress) {
   const Mesh m = irregular_square();
   const ElasticConstants c = steel_like(Plane::strain);

@@ -59,6 +59,10 @@ struct MaterialSpec {
   double poisson_ratio = 0.25;  ///< nu [-], -1 < nu < 0.5
   double viscous_damping = 0.0; ///< eta of the eta D stress term [Pa s]
   double mass_damping = 0.0;    ///< alpha of C = alpha M [1/s]
+  /// eta_b and eta_s of sigma_v = eta_b (tr D / 2) I + eta_s dev D [Pa s];
+  /// optional (written only when given), empty = viscous_damping.
+  std::optional<double> bulk_viscosity;
+  std::optional<double> shear_viscosity;
 };
 
 /// `[[excitation]]`: a drive on a boundary, a prescribed velocity (paper

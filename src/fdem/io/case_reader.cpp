@@ -67,6 +67,8 @@ MaterialSpec read_material(TomlReader r) {
   m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio);
   m.viscous_damping = r.number("viscous_damping", m.viscous_damping);
   m.mass_damping = r.number("mass_damping", m.mass_damping);
+  m.bulk_viscosity = r.optional_number("bulk_viscosity");
+  m.shear_viscosity = r.optional_number("shear_viscosity");
   return m;
 }
 

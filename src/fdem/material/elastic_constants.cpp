@@ -16,7 +16,8 @@ ElasticConstants elastic_constants(const IsotropicMaterial& m) {
   // which turns lambda into lambda* = E nu / (1 - nu^2) (SPEC 1.2).
   c.lambda = m.plane == Plane::strain ? e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
                                  : e * nu / (1.0 - nu * nu);
-  c.eta = m.viscous_damping;
+  c.bulk_viscosity = m.bulk_viscosity.value_or(m.viscous_damping);
+  c.shear_viscosity = m.shear_viscosity.value_or(m.viscous_damping);
   return c;
 }
 

@@ -19,14 +19,59 @@ struct KinematicsOf {
 };
 using Kinematics = KinematicsOf<double>;
 
-/// Symmetric 2D Cauchy stress [Pa], and D:D [1/s^2] of the rate of
-/// deformation when the law computes damping (else 0).
+/// Symmetric 2D Cauchy stress [Pa], and the viscous power density divided
+/// by viscous_power_factor() (below): D:D [1/s^2] for eta D, sigma_v : D
+/// [W/m^3] for the split (0 without viscosity).
 template <class T>
 struct StressOf {
   T xx, yy, xy;
   T dd;
 };
 using Stress2 = StressOf<double>;
+
+/// Which viscous stress a kernel adds: none (eta_b = eta_s = 0), eta D
+/// (eta_b = eta_s, today's arithmetic) or the bulk/shear split.
+enum class Viscosity { none, isotropic, split };
+
+/// The viscosity of `c` as a kernel selects it.
+inline Viscosity viscosity_of(const ElasticConstants& c) {
+  if (!c.isotropic_viscosity()) return Viscosity::split;
+  return c.shear_viscosity > 0 ? Viscosity::isotropic : Viscosity::none;
+}
+
+/// The factor that turns StressOf::dd into the power density sigma_v : D:
+/// eta for eta D (the power is A eta D:D, multiplied in that order as it
+/// always was), 1 for the split.
+template <Viscosity viscosity>
+inline double viscous_power_factor(const ElasticConstants& c) {
+  return viscosity == Viscosity::isotropic ? c.shear_viscosity : 1.0;
+}
+
+/// Adds the viscous stress of the rate of deformation D = (dxx, dyy, dxy)
+/// to `s` and sets s.dd (Munjiza's eta D; the split of issue 17):
+///   isotropic: sigma_v = eta D, dd = D:D;
+///   split: sigma_v = eta_b (tr D / 2) I + eta_s dev D, dev D =
+///     [[q, dxy], [dxy, -q]] with q = (dxx - dyy) / 2, and
+///     dd = sigma_v : D = eta_b (tr D)^2 / 2 + eta_s dev D : dev D
+///        = 2 (eta_b p^2 + eta_s (q^2 + dxy^2)), p = tr D / 2,
+///   written with p and q so that nothing cancels (docs/physics.md).
+template <Viscosity viscosity, class T>
+inline void add_viscous_stress(StressOf<T>& s, const T& dxx, const T& dyy, const T& dxy,
+                               const ElasticConstants& c) {
+  if constexpr (viscosity == Viscosity::isotropic) {
+    s.dd = dxx * dxx + dyy * dyy + 2.0 * dxy * dxy;
+    s.xx += c.shear_viscosity * dxx;
+    s.yy += c.shear_viscosity * dyy;
+    s.xy += c.shear_viscosity * dxy;
+  } else if constexpr (viscosity == Viscosity::split) {
+    const T p = 0.5 * (dxx + dyy), q = 0.5 * (dxx - dyy);
+    const T mean = c.bulk_viscosity * p;
+    s.xx += mean + c.shear_viscosity * q;
+    s.yy += mean - c.shear_viscosity * q;
+    s.xy += c.shear_viscosity * dxy;
+    s.dd = 2.0 * (c.bulk_viscosity * (p * p) + c.shear_viscosity * (q * q + dxy * dxy));
+  }
+}
 
 /// t - log(1 + t), accurate for small |t|: the direct difference would lose
 /// every digit at t = 1e-8, so a Taylor series is used below |t| < 1e-3
@@ -37,7 +82,7 @@ inline double t_minus_log1p(double t) {
 }
 
 /// Munjiza / HOSS finite-strain law (SPEC 1.2):
-///   T = (2 mu / J) E~ + (lambda_f / 2)(J - 1/J) I + eta D,
+///   T = (2 mu / J) E~ + (lambda_f / 2)(J - 1/J) I + sigma_v(D),
 ///   E~ = (F F^T - I)/2 = (H + H^T + H H^T)/2,  J = 1 + t,  t = tr H + det H.
 /// Nodal forces use the current edge normals.
 struct MunjizaLaw {
@@ -49,9 +94,9 @@ struct MunjizaLaw {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
-  /// Cauchy stress; with damping, adds eta D with D = sym(dF/dt F^{-1}) and
-  /// reports D:D.
-  template <bool with_damping, class T>
+  /// Cauchy stress; with viscosity, adds sigma_v of D = sym(dF/dt F^{-1})
+  /// (add_viscous_stress).
+  template <Viscosity viscosity, class T>
   static StressOf<T> stress(const KinematicsOf<T>& k, const ElasticConstants& c) {
     const T t = (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
     const T inv_j = 1.0 / (1.0 + t);
@@ -62,17 +107,14 @@ struct MunjizaLaw {
     const T vol = 0.5 * c.lambda * t * (2.0 + t) * inv_j;
     const T two_mu_j = 2.0 * c.mu * inv_j;
     StressOf<T> s{two_mu_j * exx + vol, two_mu_j * eyy + vol, two_mu_j * exy, T{}};
-    if constexpr (with_damping) {
+    if constexpr (viscosity != Viscosity::none) {
       // L = dF/dt F^{-1}, F^{-1} = adj(F)/J, F = I + H.
       const T f00 = (1.0 + k.h11) * inv_j, f01 = -k.h01 * inv_j;
       const T f10 = -k.h10 * inv_j, f11 = (1.0 + k.h00) * inv_j;
       const T lxx = k.d00 * f00 + k.d01 * f10;
       const T lyy = k.d10 * f01 + k.d11 * f11;
       const T lxy = 0.5 * (k.d00 * f01 + k.d01 * f11 + k.d10 * f00 + k.d11 * f10);
-      s.dd = lxx * lxx + lyy * lyy + 2.0 * lxy * lxy;
-      s.xx += c.eta * lxx;
-      s.yy += c.eta * lyy;
-      s.xy += c.eta * lxy;
+      add_viscous_stress<viscosity>(s, lxx, lyy, lxy, c);
     }
     return s;
   }
@@ -94,7 +136,7 @@ struct MunjizaLaw {
 };
 
 /// Linear small-strain law (SPEC 1.2 option): T = 2 mu eps + lambda_f tr(eps) I
-/// + eta D with eps = sym(H) and D = sym(dF/dt). Forces use the reference
+/// + sigma_v(D) with eps = sym(H) and D = sym(dF/dt). Forces use the reference
 /// normals, so the model is exactly linear.
 struct LinearLaw {
   static constexpr bool current_normals = false;
@@ -104,18 +146,15 @@ struct LinearLaw {
     return 1.0 + (k.h00 + k.h11) + (k.h00 * k.h11 - k.h01 * k.h10);
   }
 
-  /// Hooke stress; with damping, adds eta D and reports D:D.
-  template <bool with_damping, class T>
+  /// Hooke stress; with viscosity, adds sigma_v (add_viscous_stress).
+  template <Viscosity viscosity, class T>
   static StressOf<T> stress(const KinematicsOf<T>& k, const ElasticConstants& c) {
     const T exy = 0.5 * (k.h01 + k.h10);
     const T vol = c.lambda * (k.h00 + k.h11);
     StressOf<T> s{2.0 * c.mu * k.h00 + vol, 2.0 * c.mu * k.h11 + vol, 2.0 * c.mu * exy, T{}};
-    if constexpr (with_damping) {
+    if constexpr (viscosity != Viscosity::none) {
       const T dxy = 0.5 * (k.d01 + k.d10);
-      s.dd = k.d00 * k.d00 + k.d11 * k.d11 + 2.0 * dxy * dxy;
-      s.xx += c.eta * k.d00;
-      s.yy += c.eta * k.d11;
-      s.xy += c.eta * dxy;
+      add_viscous_stress<viscosity>(s, k.d00, k.d11, dxy, c);
     }
     return s;
   }

@@ -20,7 +20,9 @@
 namespace fdem {
 
 IsotropicMaterial material_of(const MaterialSpec& m) {
-  return {m.density, m.youngs_modulus, m.poisson_ratio, m.viscous_damping, planes().at(m.plane)};
+  return {m.density,         m.youngs_modulus,       m.poisson_ratio,
+          m.viscous_damping, planes().at(m.plane), m.bulk_viscosity,
+          m.shear_viscosity};
 }
 
 ContactParams contact_params(const ContactSpec& s) {
@@ -143,6 +145,8 @@ TimeStepParams time_params(const Case& c) {
   t.youngs_modulus = c.material.youngs_modulus;
   t.density = c.material.density;
   t.viscous_damping = c.material.viscous_damping;
+  t.bulk_viscosity = c.material.bulk_viscosity;
+  t.shear_viscosity = c.material.shear_viscosity;
   t.mass_damping = c.material.mass_damping;
   return t;
 }

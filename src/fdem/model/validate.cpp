@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "fdem/contact/contact_params.hpp"
 #include "fdem/core/error.hpp"
@@ -267,6 +268,11 @@ void check(const Case& c, const Checker& k) {
             "must be > -1 and < 0.5, got " + format_toml_number(m.poisson_ratio));
   k.non_negative("material.viscous_damping", m.viscous_damping);
   k.non_negative("material.mass_damping", m.mass_damping);
+  for (const auto& [key, value] : {std::pair{"material.bulk_viscosity", m.bulk_viscosity},
+                                   std::pair{"material.shear_viscosity", m.shear_viscosity}})
+    if (value)
+      k.require(std::isfinite(*value) && *value >= 0, key,
+                "must be finite and >= 0, got " + format_toml_number(*value));
 
   check_contact(c.contact, k);
 

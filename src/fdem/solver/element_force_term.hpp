@@ -32,7 +32,7 @@ class ElementForces final : public BulkForceTerm {
                                        slots_.data(), step.energy_step, *step.team, split_,
                                        alongside);
   }
-  // The strain energy at t^n and the viscous loss of the step, eta D:D at
+  // The strain energy at t^n and the viscous loss of the step, sigma_v : D at
   // v^{n-1/2} (the pass's damping power) times dt.
   void add_energy(const StepContext& step, const NodalState&, StepEnergy& e) const override {
     e.damping = pass_.damping_power * step.dt;

@@ -204,11 +204,11 @@ struct EdgeForces {
 
 /// The nodal forces of elements k.. from their kinematics; adds their
 /// damping power and inverted count to `sums`.
-template <class Law, bool with_damping, class T>
+template <class Law, Viscosity viscosity, class T>
 inline EdgeForces<T> edge_forces(const ElementView& s, long k, const KinematicsOf<T>& kin,
                                  const ElasticConstants& c, LaneSums<T>& sums) {
   const T j = Law::jacobian(kin);
-  const StressOf<T> t = Law::template stress<with_damping>(kin, c);
+  const StressOf<T> t = Law::template stress<viscosity>(kin, c);
   const T g00 = load<T>(s.g00 + k), g01 = load<T>(s.g01 + k);
   const T g10 = load<T>(s.g10 + k), g11 = load<T>(s.g11 + k);
   const T area = load<T>(s.area0 + k);
@@ -229,9 +229,11 @@ inline EdgeForces<T> edge_forces(const ElementView& s, long k, const KinematicsO
   }
   const T a = -area;
   sums.inverted += j > 0.0 ? T{} : T{} + 1.0;
-  if constexpr (with_damping) {
-    // Viscous power of the eta D stress over the element's current area.
-    sums.power += (Law::current_normals ? area * j : area) * c.eta * t.dd;
+  if constexpr (viscosity != Viscosity::none) {
+    // Viscous power sigma_v : D over the element's current area (for eta D,
+    // A eta D:D, in that order).
+    sums.power +=
+        (Law::current_normals ? area * j : area) * viscous_power_factor<viscosity>(c) * t.dd;
   }
   return {a * (t.xx * m1x + t.xy * m1y), a * (t.xy * m1x + t.yy * m1y),
           a * (t.xx * m2x + t.xy * m2y), a * (t.xy * m2x + t.yy * m2y)};
@@ -263,12 +265,12 @@ inline void store_forces(double* __restrict slots, long k, const EdgeForces<T>& 
 }
 
 /// Corner forces of elements k .. k + lanes - 1, into their slots.
-template <class Law, bool with_damping, class T>
+template <class Law, Viscosity viscosity, class T>
 inline void element_forces(const ElementView& s, long k, const ElasticConstants& c,
                            const double* __restrict u, const double* __restrict v,
                            double* __restrict slots, LaneSums<T>& sums) {
-  const KinematicsOf<T> kin = kinematics<with_damping, T>(s, k, u, v);
-  store_forces(slots, k, edge_forces<Law, with_damping>(s, k, kin, c, sums));
+  const KinematicsOf<T> kin = kinematics<viscosity != Viscosity::none, T>(s, k, u, v);
+  store_forces(slots, k, edge_forces<Law, viscosity>(s, k, kin, c, sums));
 }
 
 /// The elements of parts [first, last), their sums into sums[p]: in each
@@ -277,7 +279,7 @@ inline void element_forces(const ElementView& s, long k, const ElasticConstants&
 /// runs the part: the arithmetic is the same for any thread count. One call
 /// for a thread's whole range, so that the constants are set up once (one
 /// call per part of 256 elements cost 3% more at one thread, measured).
-template <class Law, bool with_damping, class T>
+template <class Law, Viscosity viscosity, class T>
 inline void element_range(const ElementView& s, const std::size_t* part_begin, long first,
                           long last, const ElasticConstants& c, const double* __restrict u,
                           const double* __restrict v, double* __restrict slots,
@@ -288,8 +290,8 @@ inline void element_range(const ElementView& s, const std::size_t* part_begin, l
     const long end = long(part_begin[p + 1]);
     long k = long(part_begin[p]);
     for (; k + lanes_of<T> <= end; k += lanes_of<T>)
-      element_forces<Law, with_damping, T>(s, k, c, u, v, slots, lanes);
-    for (; k < end; ++k) element_forces<Law, with_damping, double>(s, k, c, u, v, slots, rest);
+      element_forces<Law, viscosity, T>(s, k, c, u, v, slots, lanes);
+    for (; k < end; ++k) element_forces<Law, viscosity, double>(s, k, c, u, v, slots, rest);
     lanes.add_to(sums[p]);
     rest.add_to(sums[p]);
   }
@@ -302,26 +304,26 @@ inline void element_range(const ElementView& s, const std::size_t* part_begin, l
 /// FMA, a * b + c contracts to one rounding. The variant is chosen once per
 /// process (simd_variant()), so a run is bit-identical for any thread
 /// count; runs with different variants differ in the last bits.
-template <class Law, bool with_damping>
+template <class Law, Viscosity viscosity>
 __attribute__((flatten)) void range_generic(const ElementView& s, const std::size_t* part_begin,
                                             long first, long last, const ElasticConstants& c,
                                             const double* u, const double* v, double* f,
                                             PassSums* sums) {
-  element_range<Law, with_damping, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
+  element_range<Law, viscosity, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
-template <class Law, bool with_damping>
+template <class Law, Viscosity viscosity>
 __attribute__((flatten, target("avx2,fma"))) void range_avx2(
     const ElementView& s, const std::size_t* part_begin, long first, long last,
     const ElasticConstants& c, const double* u, const double* v, double* f, PassSums* sums) {
-  element_range<Law, with_damping, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
+  element_range<Law, viscosity, Lanes>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
-template <class Law, bool with_damping>
+template <class Law, Viscosity viscosity>
 __attribute__((flatten, target("avx512f,avx512vl,avx512dq,fma"))) void range_avx512(
     const ElementView& s, const std::size_t* part_begin, long first, long last,
     const ElasticConstants& c, const double* u, const double* v, double* f, PassSums* sums) {
-  element_range<Law, with_damping, Lanes8>(s, part_begin, first, last, c, u, v, f, sums);
+  element_range<Law, viscosity, Lanes8>(s, part_begin, first, last, c, u, v, f, sums);
 }
 
 using RangeFn = void (*)(const ElementView&, const std::size_t*, long, long,
@@ -329,12 +331,12 @@ using RangeFn = void (*)(const ElementView&, const std::size_t*, long, long,
                          PassSums*);
 
 /// The variant that simd_variant() names.
-template <class Law, bool with_damping>
+template <class Law, Viscosity viscosity>
 RangeFn range_for_cpu() {
   static const std::string variant = simd_variant();
-  return variant == "avx512" ? range_avx512<Law, with_damping>
-         : variant == "avx2" ? range_avx2<Law, with_damping>
-                             : range_generic<Law, with_damping>;
+  return variant == "avx512" ? range_avx512<Law, viscosity>
+         : variant == "avx2" ? range_avx2<Law, viscosity>
+                             : range_generic<Law, viscosity>;
 }
 
 /// Sum of A0 W over elements [begin, end) [J/m], evaluated on energy steps
@@ -348,12 +350,12 @@ double strain_energy(const ElementView& s, long begin, long end, const ElasticCo
   return energy;
 }
 
-template <class Law, bool with_damping>
+template <class Law, Viscosity viscosity>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
                      const double* v, double* slots, bool with_energy, ThreadTeam& team,
                      WorkSplit& split, FunctionRef<void()> alongside) {
   const ElementView s(set);
-  const RangeFn range = range_for_cpu<Law, with_damping>();
+  const RangeFn range = range_for_cpu<Law, viscosity>();
   const long parts = long(set.part_count());
   // Each part's sums, added in part order below: the total, too, does not
   // depend on the thread count or on which thread took which part.
@@ -417,10 +419,15 @@ ElementPass element_corner_forces(const ElementSet& elements, const ElasticConst
                                   const double* u, const double* v, double* slots,
                                   bool with_energy, ThreadTeam& team, WorkSplit& split,
                                   FunctionRef<void()> alongside) {
-  return constants.eta > 0 ? assemble<Law, true>(elements, constants, u, v, slots, with_energy,
-                                                 team, split, alongside)
-                           : assemble<Law, false>(elements, constants, u, v, slots, with_energy,
-                                                  team, split, alongside);
+  const Viscosity viscosity = viscosity_of(constants);
+  if (viscosity == Viscosity::split)
+    return assemble<Law, Viscosity::split>(elements, constants, u, v, slots, with_energy, team,
+                                           split, alongside);
+  if (viscosity == Viscosity::isotropic)
+    return assemble<Law, Viscosity::isotropic>(elements, constants, u, v, slots, with_energy,
+                                               team, split, alongside);
+  return assemble<Law, Viscosity::none>(elements, constants, u, v, slots, with_energy, team,
+                                        split, alongside);
 }
 
 template <class Law>
@@ -430,7 +437,10 @@ void element_stresses(const ElementSet& elements, const ElasticConstants& consta
   const ElementView view(elements);
   for (long k = 0; k < long(elements.size()); ++k) {
     const auto kin = kinematics<true, double>(view, k, u, v);
-    const Stress2 t = Law::template stress<true>(kin, constants);
+    // eta D also without viscosity, as always (it adds 0 D).
+    const Stress2 t = constants.isotropic_viscosity()
+                          ? Law::template stress<Viscosity::isotropic>(kin, constants)
+                          : Law::template stress<Viscosity::split>(kin, constants);
     const std::size_t e = 3 * std::size_t(k);
     stress[e] = t.xx;
     stress[e + 1] = t.yy;

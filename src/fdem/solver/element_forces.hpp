@@ -15,7 +15,7 @@ namespace fdem {
 /// What one pass over the elements reports besides the forces.
 struct ElementPass {
   double strain_energy = 0;  ///< sum of A0 W [J/m]; only when asked for
-  double damping_power = 0;  ///< sum of A eta D:D [W/m]; only when eta > 0
+  double damping_power = 0;  ///< sum of A sigma_v : D [W/m]; only with viscosity
   bool inverted = false;     ///< some element has J <= 0 or a NaN
 };
 

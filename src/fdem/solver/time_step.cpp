@@ -41,12 +41,15 @@ std::size_t step_count(const TimeStepParams& p, double dt, const StableStep& sta
       msg << stable.nodal_cause;
     else if (stable.dt < stable.dt_element)
       msg << "the contact limit of contact.penalty = " << p.penalty << " Pa";
-    else
+    else {
       msg << "the element limit at element " << stable.critical_id << ", altitude "
           << stable.min_altitude << " m, of material.youngs_modulus = " << p.youngs_modulus
           << " Pa, material.density = " << p.density
-          << " kg/m^3, material.viscous_damping = " << p.viscous_damping
-          << " Pa s and material.mass_damping = " << p.mass_damping << " 1/s";
+          << " kg/m^3, material.viscous_damping = " << p.viscous_damping;
+      if (p.bulk_viscosity) msg << " Pa s, material.bulk_viscosity = " << *p.bulk_viscosity;
+      if (p.shear_viscosity) msg << " Pa s, material.shear_viscosity = " << *p.shear_viscosity;
+      msg << " Pa s and material.mass_damping = " << p.mass_damping << " 1/s";
+    }
     msg << ")";
   }
   if (std::isfinite(steps))

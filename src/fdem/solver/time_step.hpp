@@ -15,6 +15,7 @@ struct TimeStepParams {
   bool allow_unstable = false;  ///< accept a fixed dt above the stable estimate
   double penalty = 0;           ///< contact.penalty [Pa]
   double youngs_modulus = 0, density = 0, viscous_damping = 0, mass_damping = 0;
+  std::optional<double> bulk_viscosity, shear_viscosity;  ///< as given [Pa s]
 };
 
 /// The step: time.dt, which must not exceed stable.dt unless
