@@ -111,25 +111,26 @@ ModalDamping strip_mode(char wave, double viscous_damping, std::optional<double>
   return log_decrement(rec, period, 4);
 }
 
-// The tolerance, 1% of xi: the mode is measured against its own omega0, so
-// the spatial dispersion of the mesh drops out (on these uniaxial modes the
-// viscous operator is the elastic one times eta_mode / modulus, so every
-// discrete mode has xi = eta_mode omega / (2 modulus) exactly). What is left:
-// the viscous force read at v^{n-1/2} changes the per-step decay by a
-// relative xi omega dt ~ 5e-4; the parabolic peaks err by (omega dt)^2 / 8
-// ~ 1e-5; the higher modes left after one period ~ 1e-3 of the amplitude,
-// spread over four periods of decrement 0.19 each; the finite strain of the
-// Munjiza law at 5e-6 is below all of these. A missing split (xi from eta D
-// with eta = viscous_damping, or from eta_s alone) misses by 30% or more.
+// The tolerance, 0.1% of xi: the mode is measured against its own omega0,
+// so the spatial dispersion of the mesh drops out (on these uniaxial modes
+// the viscous operator is the elastic one times eta_mode / modulus, so every
+// discrete mode has xi = eta_mode omega / (2 modulus) exactly). What is left
+// is bounded by: the viscous force read at v^{n-1/2}, which changes the
+// per-step decay by at most a relative xi omega dt ~ 3e-4; the parabolic
+// peaks, (omega dt)^2 / 8 ~ 1e-5; the higher modes left after one period,
+// ~1e-4 of the amplitude (kh = 0.02) spread over four periods of decrement
+// 0.15-0.19 each; the finite strain of the Munjiza law at 5e-6, below all of
+// these. Measured: within 1e-5. A missing split (xi from eta D with eta =
+// viscous_damping: -75% for P; from eta_s alone: -50%) or the factor 2 of
+// xi_s (eta_s omega / (2 mu): +100%) fails by far.
 TEST(DampingSplit, PModeDampingRatioFollowsTheMeanOfBulkAndShearViscosity) {
   double modulus = 0;
   // viscous_damping = 1000 is overridden by both keys: eta_p = 4000 Pa s.
   const ModalDamping m = strip_mode('P', 1000.0, 6000.0, 2000.0, modulus);
   ASSERT_GT(m.xi, 0.0);
   const double expected = 0.5 * (6000.0 + 2000.0) * m.omega0 / (2 * modulus);
-  EXPECT_NEAR(m.xi, expected, 0.01 * expected);
-  RecordProperty("xi_p_measured", std::to_string(m.xi));
-  RecordProperty("xi_p_formula", std::to_string(expected));
+  EXPECT_NEAR(m.xi, expected, 1e-3 * expected);
+  RecordProperty("xi_p_relative_error", std::to_string(m.xi / expected - 1));
 }
 
 // xi_s = eta_s omega / (4 mu), half of eta_s omega / (2 mu): the shear
@@ -141,12 +142,11 @@ TEST(DampingSplit, SModeDampingRatioIsShearViscosityOmegaOverFourMu) {
   const ModalDamping split = strip_mode('S', 0.0, 20000.0, 4000.0, modulus);
   ASSERT_GT(split.xi, 0.0);
   const double expected = 4000.0 * split.omega0 / (4 * modulus);
-  EXPECT_NEAR(split.xi, expected, 0.01 * expected);
+  EXPECT_NEAR(split.xi, expected, 1e-3 * expected);
   const ModalDamping today = strip_mode('S', 4000.0, std::nullopt, std::nullopt, modulus);
-  EXPECT_NEAR(today.xi, expected, 0.01 * expected);
-  RecordProperty("xi_s_measured", std::to_string(split.xi));
-  RecordProperty("xi_s_eta_D_measured", std::to_string(today.xi));
-  RecordProperty("xi_s_formula", std::to_string(expected));
+  EXPECT_NEAR(today.xi, expected, 1e-3 * expected);
+  RecordProperty("xi_s_relative_error", std::to_string(split.xi / expected - 1));
+  RecordProperty("xi_s_eta_D_relative_error", std::to_string(today.xi / expected - 1));
 }
 
 }  // namespace

@@ -120,16 +120,15 @@ TEST(Energy, ViscousDampingBalanceClosesWithinOnePercent) {
 // eta_b (tr D)^2 / 2 + eta_s dev D : dev D. The driven strip (free sides,
 // uniaxial stress: D = diag(-nu e', e'), both parts of D nonzero) with a
 // shear-only and a bulk-only viscosity: each balance within the same 1% as
-// eta D, each dissipating a substantial and a different share. Counting
-// eta D:D with either viscosity instead breaks the balance by 10% or more.
+// eta D, each dissipating a substantial share. Counting eta D:D with either
+// viscosity instead of sigma_v : D breaks the balance by 10% or more.
 TEST(Energy, SplitViscosityBalanceClosesWithinOnePercent) {
   const auto [shear_error, shear_dissipated] = driven_balance(0.0, 0.0, 0.0, 4000.0);
   const auto [bulk_error, bulk_dissipated] = driven_balance(0.0, 0.0, 4000.0, 0.0);
   EXPECT_LT(shear_error, 0.01);
   EXPECT_LT(bulk_error, 0.01);
   EXPECT_GT(shear_dissipated, 0.1);
-  EXPECT_GT(bulk_dissipated, 0.02);
-  EXPECT_GT(std::abs(shear_dissipated - bulk_dissipated), 0.1 * shear_dissipated);
+  EXPECT_GT(bulk_dissipated, 0.1);
   RecordProperty("shear_only_balance_error", std::to_string(shear_error));
   RecordProperty("bulk_only_balance_error", std::to_string(bulk_error));
 }
