@@ -192,6 +192,37 @@ TEST(Stability, DtJustBelowEstimateIsStable) {
   EXPECT_NO_THROW(sim.run());
 }
 
+// With the split, the estimate takes eta = max(eta_b, eta_s)
+// (docs/physics.md, stable time step): a bulk-only and a shear-only
+// viscosity of 4e4 Pa s give the estimate of eta D with eta = 4e4 exactly
+// (xi = 10.7 at omega_max, a twentieth of the undamped step), and 0.95 of
+// it runs 2000 steps stable. An estimate from the P-wave viscosity
+// (eta_b + eta_s) / 2 = 2e4 blows up even at 0.6 of it (measured), and one
+// that ignored the split (viscous_damping = 0) at once.
+TEST(Stability, SplitViscosityEstimateTakesTheLargerViscosity) {
+  const Mesh m = test::structured_rectangle(kWidth, kLength, 4, 20);
+  Case iso = strip_case("munjiza");
+  iso.material.viscous_damping = 4e4;
+  const double expected = test::simulation(iso, m).stable().dt;
+  for (const auto& [bulk, shear] : {std::pair{4e4, 0.0}, std::pair{0.0, 4e4}}) {
+    Case c = strip_case("munjiza");
+    c.material.bulk_viscosity = bulk;
+    c.material.shear_viscosity = shear;
+    {
+      Simulation probe = test::simulation(c, m);
+      EXPECT_EQ(probe.stable().dt, expected);
+      EXPECT_GT(probe.stable().damping_ratio, 10.0);
+      c.time.dt = 0.95 * probe.stable().dt;
+    }
+    c.time.duration = 2000 * *c.time.dt;
+    Simulation sim = test::simulation(c, m);
+    std::vector<double> v;
+    mode_shape_velocity(sim, v);
+    sim.set_velocity(v);
+    EXPECT_NO_THROW(sim.run()) << "eta_b " << bulk << ", eta_s " << shear;
+  }
+}
+
 /// v^{1/2} and v^{3/2} of a run's second step (step index 1).
 class SecondStep : public StepObserver {
  public:

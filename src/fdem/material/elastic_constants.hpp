@@ -1,6 +1,7 @@
 #pragma once
 /// \file Elastic constants of the 2D model, derived from E, nu and the
 /// plane assumption (SPEC 1.2), and the viscosities of the viscous stress.
+#include <algorithm>
 #include <optional>
 
 namespace fdem {
@@ -24,12 +25,15 @@ struct ElasticConstants {
   /// Whether sigma_v is eta D (eta_b = eta_s): the kernels then keep the
   /// arithmetic of eta D, so such runs are bit for bit those of eta D.
   bool isotropic_viscosity() const { return bulk_viscosity == shear_viscosity; }
-  /// Viscous P modulus [Pa s]: sigma_v,yy = eta_P e' under the uniaxial
-  /// strain rate D = diag(0, e'), eta_P = (eta_b + eta_s) / 2 (eta for eta D,
-  /// returned as is so that no rounding can differ).
-  double p_viscosity() const {
-    return isotropic_viscosity() ? shear_viscosity : 0.5 * (bulk_viscosity + shear_viscosity);
-  }
+  /// The viscosity of the stable-step estimate [Pa s]: max(eta_b, eta_s),
+  /// eta for eta D. In the eigenbasis of the 2D strain (volumetric,
+  /// deviatoric) the viscous moduli are eta_b and eta_s, as 2 (lambda_f + mu)
+  /// and 2 mu are the elastic ones, so the viscous matrix C of the split is
+  /// at most that of eta D with eta = max(eta_b, eta_s), and a step stable
+  /// for that eta D is stable for the split (stable_step.hpp). Not the
+  /// P-wave viscosity (eta_b + eta_s) / 2: an element mode that is purely
+  /// volumetric or deviatoric meets the larger one alone.
+  double stable_step_viscosity() const { return std::max(bulk_viscosity, shear_viscosity); }
 };
 
 /// The 2D reduction of the 3D body (SPEC 1.2).

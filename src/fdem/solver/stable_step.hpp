@@ -28,13 +28,14 @@ struct StableStep {
 /// (Belytschko, Liu & Moran, Nonlinear Finite Elements, 2000, sec. 6.2),
 /// with omega_max = 2 c_p / h_min, the element bound that reduces to the
 /// Courant limit h_min / c_p without damping. The damping ratio at
-/// omega_max is xi = eta_P omega_max / (2 (lambda_f + 2 mu)) for the viscous
-/// stress, eta_P = (eta_b + eta_s) / 2 its viscous P modulus
-/// (ElasticConstants::p_viscosity; eta for eta D, Kelvin-Voigt), plus
-/// alpha / (2 omega_max) for C = alpha M. The P mode is the critical one for
-/// any eta_b, eta_s >= 0: at the same wavenumber an S mode has the lower
-/// frequency and the viscous rate (eta_s / 2) k^2 / (2 rho) <= eta_P k^2 /
-/// (2 rho) (docs/physics.md, stable time step).
+/// omega_max is xi = eta omega_max / (2 (lambda_f + 2 mu)) for the eta D
+/// term (Kelvin-Voigt: the viscous P modulus is eta) plus
+/// alpha / (2 omega_max) for C = alpha M. For the bulk/shear split eta is
+/// max(eta_b, eta_s) (ElasticConstants::stable_step_viscosity): the
+/// leapfrog with the viscous force at v^{n-1/2} is stable while
+/// 4 M - 2 dt C - dt^2 K is positive definite (the matrix form of the
+/// scalar bound above), and the split's C is at most that of eta D with
+/// that eta (docs/physics.md, stable time step).
 StableStep stable_time_step(const Mesh& mesh, const ElasticConstants& constants,
                             double mass_damping);
 
