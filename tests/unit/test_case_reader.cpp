@@ -653,8 +653,8 @@ TEST(CaseReader, ViscositySplitIsResolvedOnlyWhenGiven) {
   EXPECT_FALSE(absent.material.bulk_viscosity.has_value());
   EXPECT_FALSE(absent.material.shear_viscosity.has_value());
   EXPECT_EQ(resolved.find("viscosity"), std::string::npos) << resolved;
-  const Case given = parse(minimal, {"material.bulk_viscosity=0", "material.shear_viscosity=3e3"},
-                           &resolved);
+  const Case given =
+      parse(minimal, {"material.bulk_viscosity=0", "material.shear_viscosity=3e3"}, &resolved);
   EXPECT_EQ(given.material.bulk_viscosity, 0.0);
   EXPECT_EQ(given.material.shear_viscosity, 3e3);
   EXPECT_NE(resolved.find("bulk_viscosity = 0.0\n"), std::string::npos) << resolved;

@@ -171,7 +171,8 @@ TEST(ViscousSplit, UniformRateGivesSplitStressAndPower) {
   const double dxx = l[0], dyy = l[3], dxy = 0.5 * (l[1] + l[2]);
   const double p = 0.5 * (dxx + dyy), q = 0.5 * (dxx - dyy);
   const double ref[3] = {5000.0 * p + 1500.0 * q, 5000.0 * p - 1500.0 * q, 1500.0 * dxy};
-  const double power = 5000.0 * (dxx + dyy) * (dxx + dyy) / 2 + 1500.0 * (2 * q * q + 2 * dxy * dxy);
+  const double power =
+      5000.0 * (dxx + dyy) * (dxx + dyy) / 2 + 1500.0 * (2 * q * q + 2 * dxy * dxy);
   const std::vector<double> v = uniform_gradient(m, l), u(v.size(), 0.0);
   const ElementSet s = make_element_set(m);
   const double scale = std::abs(ref[0]) + std::abs(ref[1]) + std::abs(ref[2]);

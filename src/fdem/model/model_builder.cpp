@@ -20,7 +20,7 @@
 namespace fdem {
 
 IsotropicMaterial material_of(const MaterialSpec& m) {
-  return {m.density,         m.youngs_modulus,       m.poisson_ratio,
+  return {m.density,         m.youngs_modulus,     m.poisson_ratio,
           m.viscous_damping, planes().at(m.plane), m.bulk_viscosity,
           m.shear_viscosity};
 }

@@ -16,7 +16,8 @@ StableStep stable_time_step(const Mesh& mesh, const ElasticConstants& c, double 
     }
   }
   s.omega_max = 2.0 * c.p_wave_speed() / s.min_altitude;
-  s.damping_ratio = c.stable_step_viscosity() * s.omega_max / (2.0 * c.p_modulus()) + mass_damping / (2.0 * s.omega_max);
+  s.damping_ratio = c.stable_step_viscosity() * s.omega_max / (2.0 * c.p_modulus()) +
+                    mass_damping / (2.0 * s.omega_max);
   const double xi = s.damping_ratio;
   s.dt = 2.0 / s.omega_max * (std::sqrt(1.0 + xi * xi) - xi);
   s.dt_element = s.dt;
