@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -76,12 +77,17 @@ TEST(Energy, UndampedDriftBelowOneTenthPercentOver20Periods) {
   }
 }
 
-/// Drives the strip's top at 100 kHz with damping of one kind, returns the
-/// largest balance error after the first period and the dissipated fraction.
-std::pair<double, double> driven_balance(double eta, double alpha) {
+/// Drives the strip's top at 100 kHz with damping of one kind (the
+/// viscosities eta_b, eta_s when given), returns the largest balance error
+/// after the first period and the dissipated fraction.
+std::pair<double, double> driven_balance(double eta, double alpha,
+                                         std::optional<double> bulk = std::nullopt,
+                                         std::optional<double> shear = std::nullopt) {
   Case c = strip_case("munjiza");
   c.material.viscous_damping = eta;
   c.material.mass_damping = alpha;
+  c.material.bulk_viscosity = bulk;
+  c.material.shear_viscosity = shear;
   ExcitationSpec ex;
   ex.boundary = "top";
   ex.velocity_amplitude = 0.05;
@@ -108,6 +114,23 @@ TEST(Energy, ViscousDampingBalanceClosesWithinOnePercent) {
   EXPECT_LT(error, 0.01);
   EXPECT_GT(dissipated, 0.1);
   RecordProperty("viscous_balance_error", std::to_string(error));
+}
+
+// The bulk/shear split (issue 17): the ledger counts sigma_v : D =
+// eta_b (tr D)^2 / 2 + eta_s dev D : dev D. The driven strip (free sides,
+// uniaxial stress: D = diag(-nu e', e'), both parts of D nonzero) with a
+// shear-only and a bulk-only viscosity: each balance within the same 1% as
+// eta D, each dissipating a substantial share. Counting eta D:D with either
+// viscosity instead of sigma_v : D breaks the balance by 10% or more.
+TEST(Energy, SplitViscosityBalanceClosesWithinOnePercent) {
+  const auto [shear_error, shear_dissipated] = driven_balance(0.0, 0.0, 0.0, 4000.0);
+  const auto [bulk_error, bulk_dissipated] = driven_balance(0.0, 0.0, 4000.0, 0.0);
+  EXPECT_LT(shear_error, 0.01);
+  EXPECT_LT(bulk_error, 0.01);
+  EXPECT_GT(shear_dissipated, 0.1);
+  EXPECT_GT(bulk_dissipated, 0.1);
+  RecordProperty("shear_only_balance_error", std::to_string(shear_error));
+  RecordProperty("bulk_only_balance_error", std::to_string(bulk_error));
 }
 
 TEST(Energy, MassDampingBalanceClosesWithinOnePercent) {
@@ -167,6 +190,37 @@ TEST(Stability, DtJustBelowEstimateIsStable) {
   mode_shape_velocity(sim, v);
   sim.set_velocity(v);
   EXPECT_NO_THROW(sim.run());
+}
+
+// With the split, the estimate takes eta = max(eta_b, eta_s)
+// (docs/physics.md, stable time step): a bulk-only and a shear-only
+// viscosity of 4e4 Pa s give the estimate of eta D with eta = 4e4 exactly
+// (xi = 10.7 at omega_max, a twentieth of the undamped step), and 0.95 of
+// it runs 2000 steps stable. An estimate from the P-wave viscosity
+// (eta_b + eta_s) / 2 = 2e4 blows up even at 0.6 of it (measured), and one
+// that ignored the split (viscous_damping = 0) at once.
+TEST(Stability, SplitViscosityEstimateTakesTheLargerViscosity) {
+  const Mesh m = test::structured_rectangle(kWidth, kLength, 4, 20);
+  Case iso = strip_case("munjiza");
+  iso.material.viscous_damping = 4e4;
+  const double expected = test::simulation(iso, m).stable().dt;
+  for (const auto& [bulk, shear] : {std::pair{4e4, 0.0}, std::pair{0.0, 4e4}}) {
+    Case c = strip_case("munjiza");
+    c.material.bulk_viscosity = bulk;
+    c.material.shear_viscosity = shear;
+    {
+      Simulation probe = test::simulation(c, m);
+      EXPECT_EQ(probe.stable().dt, expected);
+      EXPECT_GT(probe.stable().damping_ratio, 10.0);
+      c.time.dt = 0.95 * probe.stable().dt;
+    }
+    c.time.duration = 2000 * *c.time.dt;
+    Simulation sim = test::simulation(c, m);
+    std::vector<double> v;
+    mode_shape_velocity(sim, v);
+    sim.set_velocity(v);
+    EXPECT_NO_THROW(sim.run()) << "eta_b " << bulk << ", eta_s " << shear;
+  }
 }
 
 /// v^{1/2} and v^{3/2} of a run's second step (step index 1).

@@ -30,7 +30,12 @@ struct StableStep {
 /// Courant limit h_min / c_p without damping. The damping ratio at
 /// omega_max is xi = eta omega_max / (2 (lambda_f + 2 mu)) for the eta D
 /// term (Kelvin-Voigt: the viscous P modulus is eta) plus
-/// alpha / (2 omega_max) for C = alpha M.
+/// alpha / (2 omega_max) for C = alpha M. For the bulk/shear split eta is
+/// max(eta_b, eta_s) (ElasticConstants::stable_step_viscosity): the
+/// leapfrog with the viscous force at v^{n-1/2} is stable while
+/// 4 M - 2 dt C - dt^2 K is positive definite (the matrix form of the
+/// scalar bound above), and the split's C is at most that of eta D with
+/// that eta (docs/physics.md, stable time step).
 StableStep stable_time_step(const Mesh& mesh, const ElasticConstants& constants,
                             double mass_damping);
 
