@@ -80,6 +80,10 @@ TEST(AnalysisNotes, WarnARectangularWindowOfPartPeriods) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_TRUE(says(notes, "holds 2308 samples, 30.0040 periods")) << notes[0];
   EXPECT_TRUE(says(notes, "leaks about 1.3e-04")) << notes[0];
+  // Nothing is analysed without a sensor or a crack: nothing to warn.
+  Case bare = c;
+  bare.sensors.clear();
+  EXPECT_TRUE(analysis_notes(bare, 1.3e-8).empty());
   // The Hann taper needs no whole periods.
   EXPECT_TRUE(analysis_notes(analysed_case(0.6e-3, "hann", false), 1.3e-8).empty());
 }

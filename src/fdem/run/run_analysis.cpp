@@ -121,7 +121,8 @@ std::vector<std::string> analysis_notes(const Case& c, double dt) {
       notes.push_back("warning: the run is shorter than two periods: the analysis window holds "
                       "the start-up, whose spectrum is not the steady response's");
   }
-  if (!a.fundamental) return notes;
+  // The taper warnings need a sampling that is analysed: a sensor or a crack.
+  if (!a.fundamental || (c.sensors.empty() && c.geometry.cracks.empty())) return notes;
   const int every = !c.sensors.empty() ? c.sensors[0].every : c.monitors.every;
   const auto [i0, i1] = grid_window(0.0, every * dt, a.window);
   const double periods = *a.fundamental * double(i1 - i0) * every * dt;
