@@ -18,14 +18,7 @@ namespace {
 
 constexpr double kDensity = 2600.0, kYoung = 10e9;
 
-BoundaryConditionSpec condition(const std::string& boundary, const std::string& type,
-                                const std::string& component = "y") {
-  BoundaryConditionSpec b;
-  b.boundary = boundary;
-  b.type = type;
-  b.component = component;
-  return b;
-}
+using test::condition;
 
 /// Records the synchronised velocity component `comp`, averaged over the
 /// nodes of the row y = `row_y`, at every step.

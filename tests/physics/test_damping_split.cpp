@@ -26,14 +26,7 @@ namespace {
 
 constexpr double kWidth = 2e-3, kLength = 20e-3;
 
-BoundaryConditionSpec condition(const std::string& boundary, const std::string& type,
-                                const std::string& component = "y") {
-  BoundaryConditionSpec b;
-  b.boundary = boundary;
-  b.type = type;
-  b.component = component;
-  return b;
-}
+using test::condition;
 
 /// The displacement component `comp` of the top-left node at every step.
 class TopDisplacement : public StepObserver {

@@ -3,6 +3,7 @@
 // run makes them, on an execution context of the given thread count.
 #include <map>
 #include <memory>
+#include <string>
 
 #include "fdem/core/execution_context.hpp"
 #include "fdem/io/case.hpp"
@@ -23,6 +24,17 @@ inline const ExecutionContext& context(int threads = 1) {
 /// The simulation of `c` on `mesh`, as the run layer builds it.
 inline Simulation simulation(const Case& c, Mesh mesh, int threads = 1) {
   return Simulation(build_simulation_parts(c, std::move(mesh)), context(threads));
+}
+
+/// A `[[boundary_conditions]]` entry: `type` on `boundary` (`component`
+/// for a roller).
+inline BoundaryConditionSpec condition(const std::string& boundary, const std::string& type,
+                                       const std::string& component = "y") {
+  BoundaryConditionSpec b;
+  b.boundary = boundary;
+  b.type = type;
+  b.component = component;
+  return b;
 }
 
 }  // namespace fdem::test

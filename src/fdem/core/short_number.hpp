@@ -13,4 +13,13 @@ inline std::string short_number(double v) {
   return s.str();
 }
 
+/// A time t [s] as "<t> s" with `digits` significant digits, for messages
+/// that must tell times a step apart.
+inline std::string seconds_text(double t, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << t << " s";
+  return s.str();
+}
+
 }  // namespace fdem

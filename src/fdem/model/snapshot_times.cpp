@@ -1,19 +1,13 @@
 #include "fdem/model/snapshot_times.hpp"
 
-#include <sstream>
-
 #include "fdem/core/error.hpp"
+#include "fdem/core/short_number.hpp"
 
 namespace fdem {
 
 namespace {
 
-std::string seconds(double t) {
-  std::ostringstream s;
-  s.precision(10);
-  s << t << " s";
-  return s.str();
-}
+std::string seconds(double t) { return seconds_text(t, 10); }
 
 }  // namespace
 

@@ -93,7 +93,6 @@ Json pair_measures(const std::vector<NonlinearityMeasures>& pairs) {
 /// fundamental, the harmonics and measures of aperture and slip.
 Json crack_summary(const Case& c, const RunState& r, std::size_t i) {
   const CrackMonitor& m = *r.monitors[i];
-  const CrackMonitor::WindowMeasures w = m.window_measures();
   Json pairs = Json::array();
   for (const auto& p : m.pair_positions()) pairs.push_back({{"s", p[0]}, {"x", p[1]}, {"y", p[2]}});
   Json crack = {{"FN_max", m.fn_max()},
@@ -105,6 +104,7 @@ Json crack_summary(const Case& c, const RunState& r, std::size_t i) {
                 {"normal", m.normal()},
                 {"pairs", pairs}};
   if (r.analysis) {
+    const CrackMonitor::WindowMeasures w = m.window_measures();
     crack["mean_aperture"] = w.mean_aperture;
     crack["pair_mean_aperture"] = w.pair_mean_aperture;
     crack["contact_duty_cycle"] = w.contact_duty_cycle;

@@ -2,20 +2,15 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "fdem/core/error.hpp"
+#include "fdem/core/short_number.hpp"
 
 namespace fdem {
 
 namespace {
 
-std::string seconds(double t) {
-  std::ostringstream s;
-  s.precision(12);
-  s << t << " s";
-  return s.str();
-}
+std::string seconds(double t) { return seconds_text(t, 12); }
 
 }  // namespace
 
