@@ -2,8 +2,9 @@
 # The MPI checks of issue 18 (docs/cluster.md), one per ctest test:
 #   tests/mpi/mpi_checks.sh FDEM MPIRUN CHECK
 # CHECK is one of run_horizontal, run_inclined, resume_across_ranks,
-# sigterm_on_a_rank, error_on_one_rank, sweep. Each compares what mpirun -np 2
-# and -np 3 (--oversubscribe: more ranks than this machine's cores) write with
+# sigterm_on_a_rank, error_on_one_rank, sweep, every_term_across_ranks. Each
+# compares what mpirun -np 2 and -np 3 (--oversubscribe: more ranks than this
+# machine's cores; run_horizontal also 9, past kDirectRanks) write with
 # what fdem writes without mpirun, byte for byte but for timings and
 # summary.json's `parallel` (tools/compare_outputs.py). The case is the small
 # cracked plate with a finer mesh (2420 elements, 9 parts of the element set,
@@ -11,7 +12,9 @@
 # y = 3.53 mm, the centroids there). The horizontal crack is moved to y = 3.6 mm,
 # by that cut (the elements of its lower face have their centroids at the cut);
 # the 30-degree crack (y from 2.75 to 5.25 mm) crosses it. The contact runs on
-# every rank on the whole state, so couples across the cut need nothing else.
+# every rank, on the crack faces' nodes that every rank receives each step
+# (the shared nodes, solver/domain_split.hpp), so couples across the cut need
+# nothing else.
 set -u
 FDEM=$(realpath "$1"); MPIRUN=$2; CHECK=$3
 HERE=$(cd "$(dirname "$0")" && pwd); ROOT=$(dirname "$(dirname "$HERE")")
@@ -55,6 +58,32 @@ run_horizontal|run_inclined)
   "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/hybrid" --set geometry.mesh_size=0.25e-3 \
     "${CRACK[@]}" --threads 2 --quiet 2>/dev/null || fail "2 x 2"
   same "$WORK/one" "$WORK/hybrid"
+  if [ "$CHECK" = run_horizontal ]; then
+    # 9 ranks, one part each: the shared nodes go by Allgatherv, not in the halo messages.
+    ranks 9 nine "${CRACK[@]}" || fail "9 ranks: exit $?"
+    same "$WORK/one" "$WORK/nine"
+  fi
+  ;;
+every_term_across_ranks)
+  # Each kind of term and observer that reads nodes of its own, against one
+  # rank, shortened, with field snapshots (the steps that gather every node):
+  # traction drives, absorbing edges and a sensor line (transducer_burst), a
+  # pre-stress with mass damping (prestressed_crack, the block sums of the
+  # damping loss), a wavy crack (shaped contact faces), and gravity, whose
+  # work reads every node (every node shared).
+  SHORT=(--set geometry.mesh_size=1e-3 --set time.duration=0.05e-3
+         --set 'analysis.window=[0.025e-3,0.05e-3]' --set output.fields_every=400 --threads 1 --quiet)
+  for spec in transducer_burst prestressed_crack wavy_crack "cracked_plate body_force.gravity=[0.0,-9.81e5]"; do
+    set -- $spec; name=$1; extra=(); [ $# -gt 1 ] && extra=(--set "$2")
+    f=$ROOT/cases/examples/$name.toml
+    "$FDEM" run "$f" -o "$WORK/$name.1" "${SHORT[@]}" "${extra[@]}" 2>/dev/null || fail "$name serial"
+    for r in 2 3; do
+      "$MPIRUN" -np $r "$FDEM" run "$f" -o "$WORK/$name.$r" "${SHORT[@]}" "${extra[@]}" 2>/dev/null ||
+        fail "$name on $r ranks: exit $?"
+      same "$WORK/$name.1" "$WORK/$name.$r"
+    done
+    ls "$WORK/$name.2"/fields/*.vtu >/dev/null 2>&1 || fail "$name wrote no snapshot"
+  done
   ;;
 resume_across_ranks)
   serial whole "${LONG[@]}"

@@ -39,34 +39,51 @@ ElementSet plate(bool shuffled) {
   return make_element_set(m, 16);
 }
 
-// Every rank's view, against the definition in domain_split.hpp.
-void check_split(const ElementSet& set, int ranks) {
+// Every rank's view, against the definition in domain_split.hpp, with the
+// nodes `shared` to every rank.
+void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {}) {
   const std::vector<long> part = part_of(set);
-  const DomainSplit first = split_domain(set, 0, ranks, kNodeBlock);
+  std::vector<DomainSplit> all;
+  for (int r = 0; r < ranks; ++r) all.push_back(split_domain(set, r, ranks, kNodeBlock, shared));
+  const DomainSplit& first = all.front();
+  std::set<int32_t> shared_set(shared.nodes.begin(), shared.nodes.end());
+  const auto is_shared = [&](int32_t n) { return shared.every || shared_set.count(n) > 0; };
   std::size_t halo = 0;
   for (int r = 0; r < ranks; ++r) {
-    const DomainSplit d = split_domain(set, r, ranks, kNodeBlock);
+    const DomainSplit& d = all[std::size_t(r)];
     SCOPED_TRACE("rank " + std::to_string(r) + " of " + std::to_string(ranks));
     // Every rank computes the same split.
     EXPECT_EQ(d.part_owner, first.part_owner);
     EXPECT_EQ(d.node_owner, first.node_owner);
     EXPECT_EQ(d.owned_nodes, first.owned_nodes);
-    // A node's owner is the owner of its lowest-numbered element's part.
-    std::vector<int> expected_owner(set.nodes, -1);
+    EXPECT_EQ(d.shared_nodes, first.shared_nodes);
+    // A node's owner is its block's: the owner of the part of the
+    // lowest-numbered element of the block's first node.
+    std::vector<int> lowest(set.nodes, -1);
     for (std::size_t k = 0; k < set.size(); ++k)
       for (int a = 0; a < 3; ++a)
-        if (int& o = expected_owner[node_of(set, k, a)]; o < 0) o = d.part_owner[std::size_t(part[k])];
-    EXPECT_EQ(d.node_owner, expected_owner);
-    // The owned lists partition the nodes, each ascending.
-    std::size_t listed = 0;
+        if (int& o = lowest[node_of(set, k, a)]; o < 0) o = d.part_owner[std::size_t(part[k])];
+    for (std::size_t n = 0; n < set.nodes; ++n)
+      EXPECT_EQ(d.node_owner[n], lowest[n - n % kNodeBlock]) << "node " << n;
+    // The owned lists partition the nodes, each ascending; the shared
+    // lists are the shared nodes by owner.
+    std::size_t listed = 0, shared_listed = 0;
     for (int q = 0; q < ranks; ++q) {
       const auto& nodes = d.owned_nodes[std::size_t(q)];
       EXPECT_TRUE(std::is_sorted(nodes.begin(), nodes.end()));
       for (int32_t n : nodes) EXPECT_EQ(d.node_owner[std::size_t(n)], q);
       listed += nodes.size();
-      EXPECT_EQ(d.exchange_counts[std::size_t(q)], int(4 * nodes.size()));
+      const auto& mine = d.shared_nodes[std::size_t(q)];
+      EXPECT_TRUE(std::is_sorted(mine.begin(), mine.end()));
+      for (int32_t n : mine) {
+        EXPECT_EQ(d.node_owner[std::size_t(n)], q);
+        EXPECT_TRUE(is_shared(n));
+      }
+      shared_listed += mine.size();
+      EXPECT_EQ(d.shared_counts[std::size_t(q)], d.shared_in_halo ? 0 : int(4 * mine.size()));
     }
     EXPECT_EQ(listed, set.nodes);
+    EXPECT_EQ(shared_listed, shared.every ? set.nodes : shared.nodes.size());
     // The property the bit-identity rests on, and no part computed without
     // a reason: a part is computed iff one of its elements has an owned node.
     std::set<long> needed;
@@ -80,10 +97,45 @@ void check_split(const ElementSet& set, int ranks) {
         for (int a = 0; a < 3; ++a)
           if (const uint32_t n = node_of(set, k, a); d.node_owner[n] != r) ghosts.insert(n);
     halo += ghosts.size();
-    // The node blocks kicked: exactly those holding an owned node.
+    // The halo: every ghost node that is not shared comes from its owner,
+    // and up to kDirectRanks ranks every other rank's shared nodes; nothing
+    // else comes, and each peer sends what this rank receives.
+    EXPECT_EQ(d.shared_in_halo, ranks <= kDirectRanks);
+    std::set<uint32_t> received;
+    ASSERT_EQ(d.send_nodes.size(), d.peers.size());
+    ASSERT_EQ(d.recv_nodes.size(), d.peers.size());
+    for (std::size_t i = 0; i < d.peers.size(); ++i) {
+      const int q = d.peers[i];
+      EXPECT_NE(q, r);
+      for (int32_t n : d.recv_nodes[i]) {
+        EXPECT_EQ(d.node_owner[std::size_t(n)], q);
+        received.insert(uint32_t(n));
+      }
+      for (int32_t n : d.send_nodes[i]) EXPECT_EQ(d.node_owner[std::size_t(n)], r);
+      const DomainSplit& peer = all[std::size_t(q)];
+      const auto at = std::find(peer.peers.begin(), peer.peers.end(), r);
+      ASSERT_NE(at, peer.peers.end());
+      EXPECT_EQ(peer.send_nodes[std::size_t(at - peer.peers.begin())], d.recv_nodes[i]);
+      EXPECT_EQ(peer.recv_nodes[std::size_t(at - peer.peers.begin())], d.send_nodes[i]);
+    }
+    std::set<uint32_t> expected_received;
+    std::size_t expected_count = 0;
+    for (uint32_t n : ghosts)
+      if (!is_shared(int32_t(n))) expected_received.insert(n), ++expected_count;
+    for (int q = 0; q < ranks; ++q)
+      if (q != r && d.shared_in_halo)
+        for (int32_t n : d.shared_nodes[std::size_t(q)]) expected_received.insert(uint32_t(n)), ++expected_count;
+    EXPECT_EQ(received, expected_received);
+    std::size_t count = 0;  // and each node once
+    for (const auto& nodes : d.recv_nodes) count += nodes.size();
+    EXPECT_EQ(count, expected_count);
+    for (std::size_t i = 0; i < d.peers.size(); ++i)  // no empty message
+      EXPECT_FALSE(d.send_nodes[i].empty() && d.recv_nodes[i].empty());
+    // The node blocks kicked: exactly those it owns, whole.
     std::set<long> blocks;
     for (int32_t n : d.owned_nodes[std::size_t(r)]) blocks.insert(n / kNodeBlock);
     EXPECT_EQ(std::vector<long>(blocks.begin(), blocks.end()), d.blocks);
+    for (long b : d.blocks) EXPECT_TRUE(d.owns_block(b));
   }
   EXPECT_EQ(first.halo_nodes, halo);
 }
@@ -124,15 +176,41 @@ TEST(DomainSplit, SpaceOrderedPartsGoToTheRanksInBalancedBands) {
   }
 }
 
+// Shared nodes (those the nodal terms and observers read) go from their
+// owners to every rank, in the halo messages up to kDirectRanks ranks and
+// by Allgatherv beyond (9 ranks here); with every node shared, no node
+// travels as halo.
+TEST(DomainSplit, SharedNodesLeaveTheHaloAndComeFromTheirOwners) {
+  const ElementSet set = plate(false);
+  SharedNodes some;
+  for (int32_t n = 0; n < int32_t(set.nodes); n += 7) some.nodes.push_back(n);
+  SharedNodes every;
+  every.every = true;
+  for (int ranks : {2, 3, kDirectRanks + 1}) {
+    SCOPED_TRACE(ranks);
+    check_split(set, ranks, some);
+    check_split(set, ranks, every);
+    for (int r = 0; r < ranks; ++r) {
+      const DomainSplit d = split_domain(set, r, ranks, kNodeBlock, every);
+      for (std::size_t i = 0; i < d.peers.size(); ++i) {
+        EXPECT_EQ(d.recv_nodes[i], d.shared_nodes[std::size_t(d.peers[i])]);
+        EXPECT_EQ(d.send_nodes[i], d.shared_nodes[std::size_t(r)]);
+      }
+      if (ranks > kDirectRanks) EXPECT_TRUE(d.peers.empty());
+    }
+  }
+}
+
 // The definition holds whatever the element order: a shuffled mesh gives
-// worse bands (more ghost parts) but the same guarantees.
+// worse bands (a rank computes more parts than its own, here all of them:
+// the nodes' lowest elements fall in early parts) but the same guarantees.
 TEST(DomainSplit, AnyElementOrderKeepsEveryOwnedNodesElementsComputed) {
   const ElementSet set = plate(true);
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(ranks);
     check_split(set, ranks);
-    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).halo_nodes,
-              split_domain(plate(false), 0, ranks, kNodeBlock).halo_nodes);
+    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).parts.size(),
+              split_domain(plate(false), 0, ranks, kNodeBlock).parts.size());
   }
 }
 

@@ -58,6 +58,9 @@ class AbsorbingForces final : public ForceTerm {
   void add_energy(const StepContext& step, const NodalState& state,
                   StepEnergy& energy) const override;
   void loaded_dofs(std::vector<int32_t>& dofs, bool&) const override;
+  void read_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    nodes.insert(nodes.end(), nodes_.begin(), nodes_.end());
+  }
   /// The element limit lowered by the dashpots (see the .cpp).
   double stable_dt(const NodalState& state) const override;
   std::string stable_dt_cause() const override;

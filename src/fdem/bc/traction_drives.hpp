@@ -50,6 +50,10 @@ class TractionDrives final : public ForceTerm {
   void loaded_dofs(std::vector<int32_t>& dofs, bool&) const override {
     dofs.insert(dofs.end(), dofs_.begin(), dofs_.end());
   }
+  /// The loaded nodes (the work reads their v).
+  void read_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    for (const int32_t d : dofs_) nodes.push_back(d / 2);
+  }
 
  private:
   std::vector<Waveform> waveforms_;   ///< one per drive

@@ -37,6 +37,10 @@ class TractionForces final : public ForceTerm {
   void loaded_dofs(std::vector<int32_t>& dofs, bool&) const override {
     dofs.insert(dofs.end(), dofs_.begin(), dofs_.end());
   }
+  /// The loaded nodes (the work reads their v).
+  void read_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    for (const int32_t d : dofs_) nodes.push_back(d / 2);
+  }
   /// Whether any dof carries a load.
   bool empty() const { return dofs_.empty(); }
 

@@ -31,6 +31,10 @@ class ContactForces final : public ForceTerm, public ContactFields {
   void loaded_dofs(std::vector<int32_t>& dofs, bool&) const override {
     for (int32_t n : contact_.surface_nodes()) dofs.insert(dofs.end(), {2 * n, 2 * n + 1});
   }
+  /// The nodes of the discrete elements, both faces of every crack.
+  void read_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    nodes.insert(nodes.end(), contact_.surface_nodes().begin(), contact_.surface_nodes().end());
+  }
   double stable_dt(const NodalState& state) const override;
   void save(BinaryWriter& out) const override { contact_.save(out); }
   void load(BinaryReader& in) override { contact_.load(in); }

@@ -73,6 +73,12 @@ int max_over_ranks(int value) {
   return max;
 }
 
+void max_over_ranks(std::span<int> values) {
+  if (!g_started) return;
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_INT, MPI_MAX,
+                MPI_COMM_WORLD);
+}
+
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>& counts) {
   if (!g_started) {
@@ -83,6 +89,21 @@ void gather_from_ranks(std::span<const double> mine, std::span<double> all,
   for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
   MPI_Allgatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
                  offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+}
+
+void exchange_with_ranks(const std::vector<int>& peers,
+                         const std::vector<std::span<const double>>& sends,
+                         const std::vector<std::span<double>>& recvs) {
+  if (!g_started || peers.empty()) return;
+  constexpr int kHaloTag = 18;
+  std::vector<MPI_Request> requests(2 * peers.size());
+  for (std::size_t i = 0; i < peers.size(); ++i)
+    MPI_Irecv(recvs[i].data(), int(recvs[i].size()), MPI_DOUBLE, peers[i], kHaloTag,
+              MPI_COMM_WORLD, &requests[i]);
+  for (std::size_t i = 0; i < peers.size(); ++i)
+    MPI_Isend(sends[i].data(), int(sends[i].size()), MPI_DOUBLE, peers[i], kHaloTag,
+              MPI_COMM_WORLD, &requests[peers.size() + i]);
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 }
 
 void abort_all_ranks(int status) {
@@ -109,10 +130,15 @@ void sum_over_ranks(std::span<double>) {}
 
 int max_over_ranks(int value) { return value; }
 
+void max_over_ranks(std::span<int>) {}
+
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>&) {
   std::copy(mine.begin(), mine.end(), all.begin());
 }
+
+void exchange_with_ranks(const std::vector<int>&, const std::vector<std::span<const double>>&,
+                         const std::vector<std::span<double>>&) {}
 
 void abort_all_ranks(int status) { std::_Exit(status); }
 

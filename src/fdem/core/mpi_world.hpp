@@ -50,10 +50,20 @@ std::optional<RankMessage> poll_rank_message();
 void sum_over_ranks(std::span<double> values);
 /// The largest `value` of the ranks.
 int max_over_ranks(int value);
+/// The largest of each element over the ranks, in place.
+void max_over_ranks(std::span<int> values);
 /// Every rank's `mine`, rank by rank, into `all` (MPI_Allgatherv); `counts`
 /// holds each rank's length.
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>& counts);
+
+/// Point to point, every rank with its peers at once: sends[i] to rank
+/// peers[i] and recvs[i] from it (MPI_Isend, MPI_Irecv, then MPI_Waitall),
+/// each pair of ranks listing each other, with the lengths both sides
+/// agree on. Without MPI there are no peers and nothing moves.
+void exchange_with_ranks(const std::vector<int>& peers,
+                         const std::vector<std::span<const double>>& sends,
+                         const std::vector<std::span<double>>& recvs);
 
 /// Ends every rank at once with `status` (MPI_Abort), for a rank that cannot
 /// go on while others wait for it.

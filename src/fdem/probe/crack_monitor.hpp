@@ -47,6 +47,12 @@ class CrackMonitor : public StepObserver {
   CrackMonitor(const Mesh& mesh, const CrackFaces& crack, int pairs, int every,
                const std::array<double, 2>& window, double dt, const std::string& path);
   void observe(const StateView& sim) override;
+  /// The nodes of the pairs' face edges (the forces are the contact's,
+  /// which every rank computes).
+  void watched_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    for (const auto* face : {&lower_, &upper_})
+      for (const FacePoint& p : *face) nodes.insert(nodes.end(), p.nodes.begin(), p.nodes.end());
+  }
   /// Its CSV file: run_case opens it (CsvWriter::open) before the first
   /// step, once the case is known to run, and flushes it.
   CsvWriter& csv() { return csv_; }

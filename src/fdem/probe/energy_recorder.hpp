@@ -19,6 +19,8 @@ class EnergyRecorder : public StepObserver {
   /// `absorbed` when `absorbed_column`.
   EnergyRecorder(const std::string& path, bool absorbed_column);
   void observe(const StateView& sim) override;
+  /// None: the balance is the simulation's.
+  void watched_nodes(std::vector<int32_t>&, bool&) const override {}
   /// Its CSV file: run_case opens it (CsvWriter::open) before the first
   /// step, once the case is known to run, and flushes it.
   CsvWriter& csv() { return csv_; }

@@ -35,6 +35,11 @@ class FieldWriter : public StepObserver {
   /// nothing.
   void check_resumable() const;
   void observe(const StateView& sim) override;
+  /// None between snapshots; every node at a snapshot (wants_every_node).
+  void watched_nodes(std::vector<int32_t>&, bool&) const override {}
+  bool wants_every_node(std::size_t step, double dt) const override {
+    return schedule_.due(step, dt, count_);
+  }
   /// Number of snapshots written.
   std::size_t count() const { return count_; }
   /// Writes the snapshot count and the series (checkpoints).

@@ -61,6 +61,10 @@ class SensorLineRecorder : public StepObserver {
   SensorLineRecorder(const Mesh& mesh, const SensorLinePlacement& line,
                      const std::array<double, 2>& window, double dt, const std::string& path);
   void observe(const StateView& sim) override;
+  /// The nodes of the points' elements.
+  void watched_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    for (const SensorPoint& p : points_) nodes.insert(nodes.end(), p.nodes.begin(), p.nodes.end());
+  }
   /// Its CSV file: run_case opens it (CsvWriter::open) before the first
   /// step, once the case is known to run, and flushes it.
   CsvWriter& csv() { return csv_; }

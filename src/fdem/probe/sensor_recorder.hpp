@@ -23,6 +23,10 @@ class SensorRecorder : public StepObserver {
   SensorRecorder(const Mesh& mesh, const std::vector<SensorPlacement>& sensors,
                  const std::array<double, 2>& window, double dt, const std::string& path);
   void observe(const StateView& sim) override;
+  /// The nodes of the sensors' elements.
+  void watched_nodes(std::vector<int32_t>& nodes, bool&) const override {
+    for (const SensorPoint& s : sensors_) nodes.insert(nodes.end(), s.nodes.begin(), s.nodes.end());
+  }
   /// Its CSV file: run_case opens it (CsvWriter::open) before the first
   /// step, once the case is known to run, and flushes it.
   CsvWriter& csv() { return csv_; }

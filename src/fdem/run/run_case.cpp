@@ -1,5 +1,6 @@
 #include "fdem/run/run_case.hpp"
 
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -104,6 +105,38 @@ int stop_signal(const RunOptions& o) {
   return o.split_over_ranks ? max_over_ranks(interrupt_signal()) : interrupt_signal();
 }
 
+/// What every rank does after a step.
+struct AfterStep {
+  int signal = 0;           ///< the signal that asks to stop, 0: none
+  bool checkpoint = false;  ///< a checkpoint is due (rank 0's clock)
+};
+
+/// Steps between the agreements of the ranks of a domain split (after_step):
+/// a reduction over the ranks costs a few microseconds, a sizeable part of
+/// a step of 10^4 elements per rank, and a signal or a checkpoint may wait
+/// 16 steps (well under a millisecond).
+constexpr std::size_t kAgreeEvery = 16;
+
+/// After each step: this process's signal and `checkpoint_due`, or under a
+/// domain split, after every kAgreeEvery-th step, the largest signal of the
+/// ranks and rank 0's wish for a checkpoint (collective: every rank asks
+/// after the same steps, so that all stop, or gather the state for a
+/// checkpoint, at the same step), and nothing after the others.
+AfterStep after_step(const RunOptions& o, std::size_t step, bool checkpoint_due) {
+  if (!o.split_over_ranks) return {interrupt_signal(), checkpoint_due};
+  if (step % kAgreeEvery != 0) return {};
+  std::array<int, 2> agreed = {interrupt_signal(), checkpoint_due ? 1 : 0};
+  max_over_ranks(agreed);
+  return {agreed[0], agreed[1] != 0};
+}
+
+/// Writes the checkpoint of the run after the state is gathered from every
+/// rank of a domain split (collective there; the others only gather).
+void checkpoint(const std::string& dir, const Case& c, RunState& r, double wall_s) {
+  r.sim->gather_state();
+  save_checkpoint(dir, c, r, wall_s);
+}
+
 /// The exit status of an error (SPEC 3.1).
 int status_of(const std::exception& e) {
   return dynamic_cast<const InputError*>(&e)         ? exit_bad_input
@@ -123,15 +156,17 @@ int agree_and_split(int status, RunState& r) {
   return worst;
 }
 
-/// Ranks 1..R-1 of a domain split: the same setup as rank 0, then their share
-/// of every step, writing nothing; rank 0 reports. The state, and so every
-/// error of the run (bad input, instability), is the same on every rank;
-/// any other error ends all ranks (abort_all_ranks), so none waits.
+/// Ranks 1..R-1 of a domain split: the same setup as rank 0 (its observers
+/// only name the nodes they watch: Simulation::enable_domain drops them),
+/// then their share of every step, writing nothing, and their part of each
+/// gather of the state for rank 0's checkpoints; rank 0 reports. Every error
+/// of the run that the model makes (bad input, instability) is met on every
+/// rank at once; any other error ends all ranks (abort_all_ranks), so none
+/// waits.
 int follow_run(const Case& c, const RunOptions& o, RunState& r) {
   int status = exit_ok;
   try {
     prepare(c, o, r);
-    r.sim->remove_observers();  // rank 0's observers write the outputs
   } catch (const std::exception& e) {
     status = status_of(e);
   }
@@ -141,15 +176,18 @@ int follow_run(const Case& c, const RunOptions& o, RunState& r) {
   try {
     while (sim.step_index() < sim.total_steps()) {
       sim.step();
-      if (stop_signal(o) != 0) return exit_interrupted;
+      const AfterStep next = after_step(o, sim.step_index(), false);
+      if (next.signal != 0) break;
+      if (next.checkpoint) sim.gather_state();
     }
+    sim.gather_state();  // rank 0's last checkpoint
   } catch (const InstabilityError&) {
     return exit_unstable;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fdem: rank %d: %s\n", mpi_rank(), e.what());
     abort_all_ranks(status_of(e));
   }
-  return exit_ok;
+  return sim.step_index() < sim.total_steps() ? exit_interrupted : exit_ok;
 }
 
 /// Steps the prepared run to its end or to an interrupt, with checkpoints,
@@ -165,9 +203,11 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
     while (sim.step_index() < sim.total_steps()) {
       sim.step();
       progress.update(sim.step_index());
-      if (stop_signal(o) != 0) break;
-      if (every > 0 && seconds_since(last_checkpoint) >= every) {
-        save_checkpoint(o.output_dir, c, r, wall());
+      const AfterStep next = after_step(o, sim.step_index(),
+                                        every > 0 && seconds_since(last_checkpoint) >= every);
+      if (next.signal != 0) break;
+      if (next.checkpoint) {
+        checkpoint(o.output_dir, c, r, wall());
         last_checkpoint = Clock::now();
       }
     }
@@ -184,7 +224,7 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
                  "reaches contact.penalty / H_min), where the law continues along its tangent "
                  "(docs/case-file.md)\n",
                  contact->capped_steps());
-  save_checkpoint(o.output_dir, c, r, wall());
+  checkpoint(o.output_dir, c, r, wall());
   r.interrupted = sim.step_index() < sim.total_steps();
   if (!r.interrupted) {
     // Whole or not at all: summary.json reads r.analysis as complete.

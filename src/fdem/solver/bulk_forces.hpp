@@ -1,6 +1,7 @@
 #pragma once
 /// \file The bulk force term: the internal forces of the finite elements
 /// (SPEC 1.2), the term that the others may run alongside.
+#include <span>
 #include <vector>
 
 #include "fdem/core/function_ref.hpp"
@@ -45,6 +46,12 @@ class BulkForceTerm : public ForceTerm {
   /// From here on, only the parts of `domain` (domain_split.hpp: this
   /// rank's share of a domain decomposition; null: every part).
   virtual void set_domain(const DomainSplit* domain) = 0;
+  /// Under a domain split, after each pass: the pass's per-part sums as
+  /// this rank has them, for the caller to sum over the ranks in place (in
+  /// one reduction with its own values); take_rank_sums() then makes them
+  /// the pass's totals (energy, inverted()).
+  virtual std::span<double> rank_sums() = 0;
+  virtual void take_rank_sums() = 0;
 };
 
 }  // namespace fdem

@@ -1,6 +1,7 @@
 #include "fdem/solver/domain_split.hpp"
 
 #include <algorithm>
+#include <span>
 
 #include "fdem/core/mpi_world.hpp"
 
@@ -10,99 +11,193 @@ bool DomainSplit::computes(long part) const {
   return std::binary_search(parts.begin(), parts.end(), part);
 }
 
-DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block) {
+namespace {
+
+/// Parts to ranks by the element count before each part's middle: R bands
+/// of nearly equal element counts, cut on part boundaries.
+std::vector<int> part_owners(const ElementSet& set, int ranks) {
+  const std::size_t elements = std::max<std::size_t>(set.size(), 1);
+  std::vector<int> owner(set.part_count());
+  for (std::size_t p = 0; p < owner.size(); ++p) {
+    const double middle = 0.5 * double(set.part_begin[p] + set.part_begin[p + 1]);
+    owner[p] = std::min(ranks - 1, int(middle * ranks / double(elements)));
+  }
+  return owner;
+}
+
+/// Each node's owner: the owner of the part of the lowest-numbered element
+/// of its block's first node (rank 0 for a node of no element).
+std::vector<int> node_owners(const ElementSet& set, const std::vector<long>& part_of,
+                             const std::vector<int>& part_owner, long node_block) {
+  std::vector<int> first(set.nodes, -1);
+  for (std::size_t k = 0; k < set.size(); ++k)
+    for (const uint32_t d : {set.d0[k], set.d1[k], set.d2[k]})
+      if (int& o = first[d / 2]; o < 0) o = part_owner[std::size_t(part_of[k])];
+  std::vector<int> owner(set.nodes);
+  for (std::size_t n = 0; n < set.nodes; ++n)
+    owner[n] = std::max(first[n - n % std::size_t(node_block)], 0);
+  return owner;
+}
+
+/// 4 doubles per node of `nodes`: u_next and v, or the reverse.
+void pack(const std::vector<int32_t>& nodes, const NodalState& s, double* out) {
+  for (const int32_t n : nodes) {
+    const std::size_t d = 2 * std::size_t(n);
+    *out++ = s.u_next[d];
+    *out++ = s.u_next[d + 1];
+    *out++ = s.v[d];
+    *out++ = s.v[d + 1];
+  }
+}
+void unpack(const std::vector<int32_t>& nodes, const double* in, NodalState& s) {
+  for (const int32_t n : nodes) {
+    const std::size_t d = 2 * std::size_t(n);
+    s.u_next[d] = *in++;
+    s.u_next[d + 1] = *in++;
+    s.v[d] = *in++;
+    s.v[d + 1] = *in++;
+  }
+}
+
+}  // namespace
+
+DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
+                         const SharedNodes& shared) {
   DomainSplit d;
   d.rank = rank;
   d.ranks = ranks;
+  d.node_block = node_block;
   const long parts = long(set.part_count());
   const std::size_t elements = set.size();
-  // Parts to ranks by the element count before each part's middle: R bands
-  // of nearly equal element counts, cut on part boundaries.
-  d.part_owner.resize(std::size_t(parts));
+  d.part_owner = part_owners(set, ranks);
+  std::vector<long> part_of(elements);
   std::vector<std::size_t> owned_elements(std::size_t(ranks), 0);
   for (long p = 0; p < parts; ++p) {
-    const std::size_t begin = set.part_begin[std::size_t(p)], end = set.part_begin[std::size_t(p) + 1];
-    const double middle = 0.5 * double(begin + end);
-    const int owner = std::min(ranks - 1, int(middle * ranks / double(std::max<std::size_t>(elements, 1))));
-    d.part_owner[std::size_t(p)] = owner;
-    owned_elements[std::size_t(owner)] += end - begin;
-  }
-  // Each element's part, and each node's owner: its lowest element's.
-  std::vector<long> part_of(elements);
-  for (long p = 0; p < parts; ++p)
     for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1]; ++k)
       part_of[k] = p;
-  const auto node_of = [&](std::size_t k, int a) {
-    return (a == 0 ? set.d0[k] : a == 1 ? set.d1[k] : set.d2[k]) / 2;
-  };
-  d.node_owner.assign(set.nodes, -1);
-  for (std::size_t k = 0; k < elements; ++k)
-    for (int a = 0; a < 3; ++a)
-      if (int& o = d.node_owner[node_of(k, a)]; o < 0) o = d.part_owner[std::size_t(part_of[k])];
-  for (int& o : d.node_owner) o = std::max(o, 0);  // a node of no element: rank 0's
+    owned_elements[std::size_t(d.part_owner[std::size_t(p)])] +=
+        set.part_begin[std::size_t(p) + 1] - set.part_begin[std::size_t(p)];
+  }
+  d.node_owner = node_owners(set, part_of, d.part_owner, node_block);
   d.owned_nodes.assign(std::size_t(ranks), {});
   for (std::size_t n = 0; n < set.nodes; ++n)
     d.owned_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
-  for (const auto& nodes : d.owned_nodes) d.exchange_counts.push_back(int(4 * nodes.size()));
+  std::vector<char> is_shared(set.nodes, shared.every ? 1 : 0);
+  for (const int32_t n : shared.nodes) is_shared[std::size_t(n)] = 1;
+  d.shared_nodes.assign(std::size_t(ranks), {});
+  for (std::size_t n = 0; n < set.nodes; ++n)
+    if (is_shared[n]) d.shared_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
+  d.shared_in_halo = ranks <= kDirectRanks;
+  for (const auto& nodes : d.shared_nodes)
+    d.shared_counts.push_back(d.shared_in_halo ? 0 : int(4 * nodes.size()));
   // Each rank's computed parts: those of every element of a node it owns;
-  // its ghost nodes: the other ranks' nodes of those parts' elements.
+  // its ghost nodes: the other ranks' nodes of those parts' elements. The
+  // halo carries the ghost nodes that are not shared anyway.
+  const auto rank_count = static_cast<std::size_t>(ranks);
+  std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
+  std::vector<char> computes(static_cast<std::size_t>(parts)), ghost(set.nodes);
   for (int r = 0; r < ranks; ++r) {
-    std::vector<char> computes(std::size_t(parts), 0);
+    std::fill(computes.begin(), computes.end(), 0);
     for (std::size_t k = 0; k < elements; ++k)
-      for (int a = 0; a < 3; ++a)
-        if (d.node_owner[node_of(k, a)] == r) computes[std::size_t(part_of[k])] = 1;
-    std::vector<char> ghost(set.nodes, 0);
+      for (const uint32_t n : {set.d0[k], set.d1[k], set.d2[k]})
+        if (d.node_owner[n / 2] == r) computes[std::size_t(part_of[k])] = 1;
+    std::fill(ghost.begin(), ghost.end(), 0);
     for (long p = 0; p < parts; ++p) {
       if (!computes[std::size_t(p)]) continue;
       if (r == rank) d.parts.push_back(p);
       for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1]; ++k)
-        for (int a = 0; a < 3; ++a)
-          if (const uint32_t n = node_of(k, a); d.node_owner[n] != r) ghost[n] = 1;
+        for (const uint32_t n : {set.d0[k], set.d1[k], set.d2[k]})
+          if (d.node_owner[n / 2] != r) ghost[n / 2] = 1;
     }
-    d.halo_nodes += std::size_t(std::count(ghost.begin(), ghost.end(), 1));
+    for (std::size_t n = 0; n < set.nodes; ++n) {
+      if (!ghost[n]) continue;
+      ++d.halo_nodes;
+      if (is_shared[n]) continue;
+      if (r == rank) recv[std::size_t(d.node_owner[n])].push_back(int32_t(n));
+      else if (d.node_owner[n] == rank) send[std::size_t(r)].push_back(int32_t(n));
+    }
+  }
+  for (int q = 0; q < ranks; ++q) {
+    if (q != rank && d.shared_in_halo) {
+      const auto& mine = d.shared_nodes[std::size_t(rank)];
+      const auto& theirs = d.shared_nodes[std::size_t(q)];
+      send[std::size_t(q)].insert(send[std::size_t(q)].end(), mine.begin(), mine.end());
+      recv[std::size_t(q)].insert(recv[std::size_t(q)].end(), theirs.begin(), theirs.end());
+    }
+    if (send[std::size_t(q)].empty() && recv[std::size_t(q)].empty()) continue;
+    d.peers.push_back(q);
+    d.send_nodes.push_back(std::move(send[std::size_t(q)]));
+    d.recv_nodes.push_back(std::move(recv[std::size_t(q)]));
   }
   const long blocks = (long(set.nodes) + node_block - 1) / node_block;
-  for (long b = 0; b < blocks; ++b) {
-    const long end = std::min((b + 1) * node_block, long(set.nodes));
-    for (long n = b * node_block; n < end; ++n) {
-      if (d.node_owner[std::size_t(n)] != rank) continue;
-      d.blocks.push_back(b);
-      break;
-    }
-  }
+  for (long b = 0; b < blocks; ++b)
+    if (d.owns_block(b)) d.blocks.push_back(b);
   const std::size_t largest = *std::max_element(owned_elements.begin(), owned_elements.end());
   d.max_over_mean_elements = double(largest) * ranks / double(std::max<std::size_t>(elements, 1));
   return d;
 }
 
-void exchange_owned_nodes(const DomainSplit& split, NodalState& state,
-                          std::vector<double>& buffer) {
-  const std::vector<int32_t>& mine = split.owned_nodes[std::size_t(split.rank)];
-  std::size_t total = 0;
-  for (int c : split.exchange_counts) total += std::size_t(c);
-  buffer.resize(total + 4 * mine.size());
-  double* const out = buffer.data() + total;  // this rank's share, packed
-  for (std::size_t i = 0; i < mine.size(); ++i) {
-    const std::size_t d = 2 * std::size_t(mine[i]);
-    out[4 * i] = state.u_next[d];
-    out[4 * i + 1] = state.u_next[d + 1];
-    out[4 * i + 2] = state.v[d];
-    out[4 * i + 3] = state.v[d + 1];
+void exchange_after_kick(const DomainSplit& split, NodalState& state,
+                         std::vector<double>& buffer) {
+  const std::size_t peers = split.peers.size();
+  std::size_t halo = 0, shared = 0;
+  for (std::size_t i = 0; i < peers; ++i)
+    halo += 4 * (split.send_nodes[i].size() + split.recv_nodes[i].size());
+  for (const int c : split.shared_counts) shared += std::size_t(c);
+  static const std::vector<int32_t> kNone;
+  const std::vector<int32_t>& mine =
+      split.shared_in_halo ? kNone : split.shared_nodes[std::size_t(split.rank)];
+  buffer.resize(halo + shared + 4 * mine.size());
+  std::vector<std::span<const double>> sends(peers);
+  std::vector<std::span<double>> recvs(peers);
+  double* at = buffer.data();
+  for (std::size_t i = 0; i < peers; ++i) {
+    pack(split.send_nodes[i], state, at);
+    sends[i] = {at, 4 * split.send_nodes[i].size()};
+    at += sends[i].size();
+    recvs[i] = {at, 4 * split.recv_nodes[i].size()};
+    at += recvs[i].size();
   }
-  gather_from_ranks({out, 4 * mine.size()}, {buffer.data(), total}, split.exchange_counts);
-  const double* in = buffer.data();
+  double* const all = at;
+  double* const own = all + shared;
+  pack(mine, state, own);
+  exchange_with_ranks(split.peers, sends, recvs);
+  for (std::size_t i = 0; i < peers; ++i) unpack(split.recv_nodes[i], recvs[i].data(), state);
+  if (split.shared_in_halo) return;
+  gather_from_ranks({own, 4 * mine.size()}, {all, shared}, split.shared_counts);
+  const double* in = all;
   for (int r = 0; r < split.ranks; ++r) {
-    for (const int32_t n : split.owned_nodes[std::size_t(r)]) {
-      const std::size_t d = 2 * std::size_t(n);
-      if (r != split.rank) {
-        state.u_next[d] = in[0];
-        state.u_next[d + 1] = in[1];
-        state.v[d] = in[2];
-        state.v[d + 1] = in[3];
-      }
-      in += 4;
-    }
+    const std::vector<int32_t>& theirs = split.shared_nodes[std::size_t(r)];
+    if (r != split.rank) unpack(theirs, in, state);
+    in += 4 * theirs.size();
   }
+}
+
+void gather_every_node(const DomainSplit& split, NodalState& state,
+                       std::vector<double>& buffer) {
+  std::vector<int> counts;
+  std::size_t total = 0;
+  for (const auto& nodes : split.owned_nodes) {
+    counts.push_back(int(6 * nodes.size()));
+    total += 6 * nodes.size();
+  }
+  const std::vector<int32_t>& mine = split.owned_nodes[std::size_t(split.rank)];
+  buffer.resize(total + 6 * mine.size());
+  double* const own = buffer.data() + total;
+  double* out = own;
+  for (const int32_t n : mine)
+    for (const std::vector<double>* field : {&state.u, &state.v, &state.v_prev}) {
+      *out++ = (*field)[2 * std::size_t(n)];
+      *out++ = (*field)[2 * std::size_t(n) + 1];
+    }
+  gather_from_ranks({own, 6 * mine.size()}, {buffer.data(), total}, counts);
+  const double* in = buffer.data();
+  for (const auto& nodes : split.owned_nodes)
+    for (const int32_t n : nodes)
+      for (std::vector<double>* field : {&state.u, &state.v, &state.v_prev}) {
+        (*field)[2 * std::size_t(n)] = *in++;
+        (*field)[2 * std::size_t(n) + 1] = *in++;
+      }
 }
 
 }  // namespace fdem

@@ -1,27 +1,42 @@
 #pragma once
 /// \file Domain decomposition of a run over the ranks of an MPI job
 /// (mpirun -np R fdem run, docs/cluster.md): which element parts and which
-/// node blocks each rank computes, and the exchanges that keep every rank's
-/// state the serial one, bit for bit.
+/// nodes each rank computes, and the exchanges that keep every node a rank
+/// reads the serial one, bit for bit.
 ///
-/// First stage, memory not decomposed: every rank holds the whole mesh and
-/// the whole nodal state. The elements are in space order (order_spatially:
-/// by the y of their centroids), and the element set's parts (element_set.hpp,
-/// at most kMaxParts) are bands of the plate; rank r owns a run of
-/// consecutive parts, balanced by element count: a coordinate bisection of
-/// the plate into R bands across y, on part boundaries. A node belongs to
-/// the rank that owns the part of its lowest-numbered element. Each rank
-/// computes its own parts and the ghost parts, those holding any other
-/// element of a node it owns, so that every node it owns sums all of its
-/// corner slots, in the serial order; it kicks the node blocks that hold its
-/// nodes. After the kick, each rank's u^{n+1} and v^{n+1/2} of the nodes it
-/// owns go to every rank (exchange_owned_nodes: the halo forward, here to
-/// the whole state), so that the contact, the boundary terms, the energy and
-/// the observers run on every rank on the serial state, as in a serial run
-/// (contact couples across a cut, friction history and cut cracks need no
-/// care of their own). Each part's sums (damping power, strain energy,
-/// inverted elements) come from its owner and are added in part order on
-/// every rank, as in the serial pass.
+/// The elements are in space order (order_spatially: by the y of their
+/// centroids), and the element set's parts (element_set.hpp, at most
+/// kMaxParts) are bands of the plate; rank r owns a run of consecutive
+/// parts, balanced by element count: a coordinate bisection of the plate
+/// into R bands across y, on part boundaries. Nodes are owned by blocks of
+/// the kick (Leapfrog::kNodeBlock nodes, in space order too): a block
+/// belongs to the rank that owns the part of its first node's
+/// lowest-numbered element, so that each block's kinetic energy and mass
+/// damping are summed by one rank. Each rank computes its own parts and the
+/// ghost parts, those holding any other element of a node it owns, so that
+/// every node it owns sums all of its corner slots, in the serial order,
+/// and it kicks its own blocks only.
+///
+/// Two exchanges after each kick carry u^{n+1} and v^{n+1/2} from the
+/// nodes' owners (exchange_after_kick):
+///  - the halo, point to point: each rank's ghost nodes (the other ranks'
+///    nodes of the elements it computes), from their owners;
+///  - the shared nodes, to every rank: the nodes that the nodal terms
+///    (contact, tractions, absorbing edges), the prescribed dofs and the
+///    observers read. Up to kDirectRanks ranks they travel point to point,
+///    in the halo messages, every rank being a peer of every other; beyond,
+///    in one Allgatherv (on 2 ranks of this machine, OpenMPI's Allgatherv
+///    took 5 us a step against 1 us for the point-to-point exchange: see
+///    docs/performance.md). Every rank runs those terms over the whole model, so
+///    contact couples across a cut, friction history and cut cracks need no
+///    care of their own, and every rank has the same contact history, the
+///    same energy entries and the same errors.
+/// Nodes a rank neither owns nor receives go stale there; the steps that
+/// read every node (field snapshots, checkpoints, the message of an
+/// instability) first gather them all (gather_every_node). A term or
+/// observer that reads every node (gravity's work; an observer that does
+/// not list its nodes) makes every node shared: the exchange is then the
+/// whole state, every step.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,32 +46,65 @@
 
 namespace fdem {
 
+/// The nodes whose u and v a rank's terms and observers read besides its
+/// own elements': sorted, unique; `every` for all of them.
+struct SharedNodes {
+  std::vector<int32_t> nodes;
+  bool every = false;
+};
+
+/// The most ranks whose shared nodes travel in the halo messages.
+constexpr int kDirectRanks = 8;
+
 struct DomainSplit {
   int rank = 0;
   int ranks = 1;
-  std::vector<int> part_owner;     ///< the rank that owns each element part
-  std::vector<long> parts;         ///< the parts this rank computes (owned and ghost), ascending
-  std::vector<int> node_owner;     ///< the rank that owns each node
-  std::vector<long> blocks;        ///< node blocks this rank kicks (those with a node it owns)
-  /// Each rank's nodes, ascending: the order of its share of the exchange.
+  std::vector<int> part_owner;  ///< the rank that owns each element part
+  std::vector<long> parts;      ///< the parts this rank computes (owned and ghost), ascending
+  std::vector<int> node_owner;  ///< the rank that owns each node (its block's)
+  std::vector<long> blocks;     ///< node blocks this rank owns and kicks, ascending
+  long node_block = 1;          ///< nodes per block
+  /// The halo of this rank, point to point: for each peer (ascending rank),
+  /// the nodes it sends there and those it receives from there, ascending;
+  /// with shared_in_halo, then its own shared nodes and the peer's.
+  std::vector<int> peers;
+  std::vector<std::vector<int32_t>> send_nodes, recv_nodes;
+  /// The shared nodes by owner: shared_nodes[r], ascending, go from rank r
+  /// to every rank (with SharedNodes::every, all of r's nodes).
+  std::vector<std::vector<int32_t>> shared_nodes;
+  /// Whether they travel in the halo messages (ranks <= kDirectRanks);
+  /// otherwise in an Allgatherv of shared_counts[r] doubles from rank r.
+  bool shared_in_halo = false;
+  std::vector<int> shared_counts;  ///< 4 per shared node of rank r; 0 with shared_in_halo
+  /// Every rank's nodes, ascending (gather_every_node).
   std::vector<std::vector<int32_t>> owned_nodes;
-  std::vector<int> exchange_counts;  ///< doubles each rank sends per step: 4 per owned node
   double max_over_mean_elements = 1;  ///< the largest rank's owned elements over the mean
   /// Ghost nodes summed over the ranks: nodes of a rank's computed elements
-  /// that another rank owns (what a halo of its own would carry).
+  /// that another rank owns (what the halo carries, each node once per
+  /// rank that receives it).
   std::size_t halo_nodes = 0;
 
   bool active() const { return ranks > 1; }
   bool computes(long part) const;  ///< whether this rank computes `part`
+  /// Whether this rank owns node block `b`.
+  bool owns_block(long b) const { return node_owner[std::size_t(b * node_block)] == rank; }
 };
 
 /// The split of `set` (nodes in blocks of `node_block`) among `ranks` ranks,
-/// as rank `rank` sees it: every rank computes the same split.
-DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block);
+/// as rank `rank` sees it, with the nodes `shared` to every rank: every rank
+/// computes the same split from the same arguments.
+DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
+                         const SharedNodes& shared = {});
 
-/// The halo forward: every rank's u_next and v at the nodes it owns into
-/// every rank's `state` (gather_from_ranks). `buffer` is reused.
-void exchange_owned_nodes(const DomainSplit& split, NodalState& state,
-                          std::vector<double>& buffer);
+/// The two exchanges after the kick (see the file comment): u_next and v
+/// of the halo and of the shared nodes from their owners into `state`.
+/// Collective. `buffer` is reused.
+void exchange_after_kick(const DomainSplit& split, NodalState& state,
+                         std::vector<double>& buffer);
+
+/// u, v and v_prev of every node from its owner into every rank's `state`
+/// (Allgatherv): for the steps that read every node. Collective.
+void gather_every_node(const DomainSplit& split, NodalState& state,
+                       std::vector<double>& buffer);
 
 }  // namespace fdem

@@ -30,7 +30,7 @@ class ElementForces final : public BulkForceTerm {
                             FunctionRef<void()> alongside) override {
     pass_ = element_corner_forces<Law>(set_, constants_, state.u.data(), state.v.data(),
                                        slots_.data(), step.energy_step, *step.team, split_,
-                                       alongside, domain_);
+                                       alongside, domain_, rank_sums_);
   }
   // The strain energy at t^n and the viscous loss of the step, sigma_v : D at
   // v^{n-1/2} (the pass's damping power) times dt.
@@ -49,7 +49,10 @@ class ElementForces final : public BulkForceTerm {
   void set_domain(const DomainSplit* domain) override {
     domain_ = domain;
     split_ = WorkSplit(domain ? long(domain->parts.size()) : long(set_.part_count()));
+    rank_sums_.assign(domain ? 3 * set_.part_count() : 0, 0.0);
   }
+  std::span<double> rank_sums() override { return rank_sums_; }
+  void take_rank_sums() override { pass_ = pass_of_part_sums(rank_sums_); }
 
  private:
   ElementSet set_;
@@ -59,6 +62,7 @@ class ElementForces final : public BulkForceTerm {
   StableStep stable_;
   ElementPass pass_;
   const DomainSplit* domain_ = nullptr;  ///< the parts this rank computes; null: all
+  std::vector<double> rank_sums_;        ///< the pass's part sums under a domain split
 };
 
 }  // namespace fdem

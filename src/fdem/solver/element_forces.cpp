@@ -351,28 +351,23 @@ double strain_energy(const ElementView& s, long begin, long end, const ElasticCo
   return energy;
 }
 
-/// Each part's sums from the rank that owns it (DomainSplit), on every rank:
-/// the others add 0, so each sum arrives exact.
-void combine_part_sums(const DomainSplit& domain, PassSums* part_sums, long parts) {
-  std::vector<double> sums(3 * std::size_t(parts), 0.0);
+/// Each part's sums as the owner of the part (DomainSplit) has them, 0 for
+/// the parts of other ranks: summed over the ranks, each sum arrives exact.
+void owned_part_sums(const DomainSplit& domain, const PassSums* part_sums, long parts,
+                     std::span<double> out) {
   for (long p = 0; p < parts; ++p) {
-    if (domain.part_owner[std::size_t(p)] != domain.rank) continue;
-    sums[3 * std::size_t(p)] = part_sums[p].power;
-    sums[3 * std::size_t(p) + 1] = part_sums[p].energy;
-    sums[3 * std::size_t(p) + 2] = part_sums[p].inverted;
+    const bool mine = domain.part_owner[std::size_t(p)] == domain.rank;
+    out[3 * std::size_t(p)] = mine ? part_sums[p].power : 0.0;
+    out[3 * std::size_t(p) + 1] = mine ? part_sums[p].energy : 0.0;
+    out[3 * std::size_t(p) + 2] = mine ? double(part_sums[p].inverted) : 0.0;
   }
-  sum_over_ranks(sums);
-  for (long p = 0; p < parts; ++p)
-    part_sums[p] = {.power = sums[3 * std::size_t(p)],
-                    .energy = sums[3 * std::size_t(p) + 1],
-                    .inverted = int(sums[3 * std::size_t(p) + 2])};
 }
 
 template <class Law, Viscosity viscosity>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
                      const double* v, double* slots, bool with_energy, ThreadTeam& team,
                      WorkSplit& split, FunctionRef<void()> alongside,
-                     const DomainSplit* domain) {
+                     const DomainSplit* domain, std::span<double> domain_sums) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, viscosity>();
   const long parts = long(set.part_count());
@@ -415,7 +410,10 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
     alongside();
     run_units(run_parts, 0, units);
   }
-  if (domain) combine_part_sums(*domain, part_sums, parts);
+  if (domain) {
+    owned_part_sums(*domain, part_sums, parts, domain_sums);
+    return {};
+  }
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
     pass.damping_power += part_sums[p].power;
@@ -450,16 +448,17 @@ template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
                                   const double* u, const double* v, double* slots,
                                   bool with_energy, ThreadTeam& team, WorkSplit& split,
-                                  FunctionRef<void()> alongside, const DomainSplit* domain) {
+                                  FunctionRef<void()> alongside, const DomainSplit* domain,
+                                  std::span<double> domain_sums) {
   const Viscosity viscosity = viscosity_of(constants);
   if (viscosity == Viscosity::split)
     return assemble<Law, Viscosity::split>(elements, constants, u, v, slots, with_energy, team,
-                                           split, alongside, domain);
+                                           split, alongside, domain, domain_sums);
   if (viscosity == Viscosity::isotropic)
     return assemble<Law, Viscosity::isotropic>(elements, constants, u, v, slots, with_energy,
-                                               team, split, alongside, domain);
+                                               team, split, alongside, domain, domain_sums);
   return assemble<Law, Viscosity::none>(elements, constants, u, v, slots, with_energy, team,
-                                        split, alongside, domain);
+                                        split, alongside, domain, domain_sums);
 }
 
 template <class Law>
@@ -483,15 +482,27 @@ void element_stresses(const ElementSet& elements, const ElasticConstants& consta
 template ElementPass element_corner_forces<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
                                                        const double*, const double*, double*,
                                                        bool, ThreadTeam&, WorkSplit&,
-                                                       FunctionRef<void()>, const DomainSplit*);
+                                                       FunctionRef<void()>, const DomainSplit*,
+                                                      std::span<double>);
 template ElementPass element_corner_forces<LinearLaw>(const ElementSet&, const ElasticConstants&,
                                                       const double*, const double*, double*,
                                                       bool, ThreadTeam&, WorkSplit&,
-                                                      FunctionRef<void()>, const DomainSplit*);
+                                                      FunctionRef<void()>, const DomainSplit*,
+                                                      std::span<double>);
 template void element_stresses<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
                                            const double*, const double*, std::vector<double>&);
 template void element_stresses<LinearLaw>(const ElementSet&, const ElasticConstants&,
                                           const double*, const double*, std::vector<double>&);
+
+ElementPass pass_of_part_sums(std::span<const double> part_sums) {
+  ElementPass pass;
+  for (std::size_t p = 0; 3 * p < part_sums.size(); ++p) {
+    pass.damping_power += part_sums[3 * p];
+    pass.strain_energy += part_sums[3 * p + 1];
+    pass.inverted |= part_sums[3 * p + 2] != 0;
+  }
+  return pass;
+}
 
 long first_inverted_element(const ElementSet& elements, const double* u) {
   const ElementView view(elements);

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The element-force kernel: internal forces of every CST element,
 /// into per-corner slots that the kick sums node by node (SPEC 1.2).
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,15 +36,23 @@ struct ElementPass {
 /// u and v and writes no corner slot, such as the contact forces.
 /// Allocates nothing once `split` has run. With a `domain` (domain
 /// decomposition, domain_split.hpp) only the parts this rank computes, the
-/// units of `split` being those parts; each part's sums then come from its
-/// owner, added in part order as without. Instantiated for MunjizaLaw and
-/// LinearLaw (material/element_laws.hpp).
+/// units of `split` being those parts; the pass then returns no sums but
+/// writes each part's into `domain_sums` (3 per part: damping power, strain
+/// energy, inverted elements) where this rank owns the part, 0 elsewhere,
+/// for the caller to sum over the ranks (exact: one value each) and to add
+/// up with pass_of_part_sums, in part order as without. Instantiated for
+/// MunjizaLaw and LinearLaw (material/element_laws.hpp).
 template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
                                   const double* u, const double* v, double* slots,
                                   bool with_energy, ThreadTeam& team, WorkSplit& split,
                                   FunctionRef<void()> alongside,
-                                  const DomainSplit* domain = nullptr);
+                                  const DomainSplit* domain = nullptr,
+                                  std::span<double> domain_sums = {});
+
+/// The totals of the per-part sums (3 per part) that a pass under a domain
+/// split wrote, once summed over the ranks, added in part order.
+ElementPass pass_of_part_sums(std::span<const double> part_sums);
 
 /// The element loop's instruction set: "avx512", "avx2" or "generic", the
 /// best this CPU offers unless the environment variable FDEM_SIMD names a

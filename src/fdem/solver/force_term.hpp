@@ -60,6 +60,12 @@ class ForceTerm {
   /// kick; `every` set when it loads every dof.
   virtual void loaded_dofs(std::vector<int32_t>& dofs, bool& every) const = 0;
 
+  /// The nodes whose u and v add_forces() and add_energy() read, for a
+  /// domain decomposition to share with every rank (domain_split.hpp);
+  /// `every` set when the term reads every node. By default every node: a
+  /// term that lists nothing is still computed on the serial state.
+  virtual void read_nodes(std::vector<int32_t>& /*nodes*/, bool& every) const { every = true; }
+
   /// The largest stable time step this term allows on its own [s]
   /// (infinite when it sets no limit). Masses are in `state`.
   virtual double stable_dt(const NodalState& /*state*/) const {

@@ -1,5 +1,6 @@
 #include "fdem/solver/leapfrog.hpp"
 
+#include "fdem/core/mpi_world.hpp"
 #include "fdem/core/parallel.hpp"
 #include "fdem/solver/kick_drift.hpp"
 
@@ -11,7 +12,8 @@ Leapfrog::Leapfrog(std::size_t nodes, double mass_damping, const std::vector<int
       alpha_(mass_damping),
       avx512_(avx512),
       split_((long(nodes) + kNodeBlock - 1) / kNodeBlock),
-      block_kinetic_(std::size_t(split_.units()), 0.0) {
+      block_kinetic_(std::size_t(split_.units()), 0.0),
+      block_damping_(std::size_t(split_.units()), 0.0) {
   for (int32_t d : prescribed) prescribed_blocks_.push_back(d / 2 / kNodeBlock);
   prescribed_blocks_.erase(std::unique(prescribed_blocks_.begin(), prescribed_blocks_.end()),
                            prescribed_blocks_.end());
@@ -80,25 +82,36 @@ double Leapfrog::block_kinetic(const NodalState& s, long begin, long end) {
   return kx + ky;
 }
 
-double Leapfrog::kinetic_energy(const NodalState& s) {
-  // A rank's kick leaves the other ranks' blocks unsummed: every block
-  // again, by the same function, from the exchanged state.
-  if (domain_)
-    for (long b = 0; b < long(block_kinetic_.size()); ++b)
-      block_kinetic_[std::size_t(b)] = block_kinetic(s, b * kNodeBlock, block_end(b));
-  for (long b : prescribed_blocks_)
-    block_kinetic_[std::size_t(b)] = block_kinetic(s, b * kNodeBlock, block_end(b));
-  double kinetic = 0;
-  for (double block : block_kinetic_) kinetic += block;
-  return kinetic;
+double Leapfrog::sum_blocks(std::vector<double>& per_block) const {
+  if (domain_) {
+    for (long b = 0; b < long(per_block.size()); ++b)
+      if (!domain_->owns_block(b)) per_block[std::size_t(b)] = 0;
+    sum_over_ranks(per_block);
+  }
+  double sum = 0;
+  for (double block : per_block) sum += block;
+  return sum;
 }
 
-void Leapfrog::add_damping_loss(const NodalState& s, double dt, double& damping) const {
+double Leapfrog::kinetic_energy(const NodalState& s) {
+  for (long b : prescribed_blocks_)
+    if (!domain_ || domain_->owns_block(b))
+      block_kinetic_[std::size_t(b)] = block_kinetic(s, b * kNodeBlock, block_end(b));
+  return sum_blocks(block_kinetic_);
+}
+
+void Leapfrog::add_damping_loss(const NodalState& s, double dt, double& damping) {
   if (!(alpha_ > 0)) return;
-  for (std::size_t d = 0; d < s.dofs(); ++d) {
-    const double vbar = 0.5 * (s.v[d] + s.v_prev[d]);
-    damping += alpha_ * s.mass[d / 2] * vbar * vbar * dt;
+  for (long b = 0; b < long(block_damping_.size()); ++b) {
+    if (domain_ && !domain_->owns_block(b)) continue;
+    double loss = 0;
+    for (long d = 2 * b * kNodeBlock; d < 2 * block_end(b); ++d) {
+      const double vbar = 0.5 * (s.v[std::size_t(d)] + s.v_prev[std::size_t(d)]);
+      loss += alpha_ * s.mass[std::size_t(d / 2)] * vbar * vbar * dt;
+    }
+    block_damping_[std::size_t(b)] = loss;
   }
+  damping += sum_blocks(block_damping_);
 }
 
 }  // namespace fdem

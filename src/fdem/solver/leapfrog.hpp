@@ -39,15 +39,20 @@ class Leapfrog {
   /// The kinetic energy at t^n, sum of m |v_bar|^2 / 2 with v_bar the
   /// synchronised velocity, from the kick's blocks after the blocks that
   /// hold prescribed dofs are summed again (their velocities changed after
-  /// the kick). The blocks in order: the same sum for any thread count.
+  /// the kick). The blocks in order: the same sum for any thread count, and
+  /// under a domain split for any rank count (each block from its owner).
+  /// Collective under a domain split.
   double kinetic_energy(const NodalState& s);
 
-  /// Adds the mass-damping loss of the step, alpha m v_bar^2 dt, to `damping`.
-  void add_damping_loss(const NodalState& s, double dt, double& damping) const;
+  /// Adds the mass-damping loss of the step, alpha m v_bar^2 dt, to
+  /// `damping`: summed by block, then the blocks in order, as
+  /// kinetic_energy(). Collective under a domain split when alpha > 0.
+  void add_damping_loss(const NodalState& s, double dt, double& damping);
 
-  /// From here on, the kick takes only the blocks of `domain` (this rank's
-  /// share of a domain decomposition; null: every block), and
-  /// kinetic_energy() sums every block again from the exchanged state.
+  /// From here on, the kick, the kinetic energy and the damping loss take
+  /// only the blocks `domain` owns (this rank's share of a domain
+  /// decomposition; null: every block), and the block sums come from the
+  /// blocks' owners.
   void set_domain(const DomainSplit* domain);
 
   static constexpr long kNodeBlock = 64;
@@ -55,6 +60,10 @@ class Leapfrog {
  private:
   long block_end(long b) const { return std::min((b + 1) * kNodeBlock, nodes_); }
   static double block_kinetic(const NodalState& s, long begin, long end);
+  /// The sum of `per_block` over the blocks in order, each from its owner
+  /// under a domain split (the others' entries zeroed, then summed over the
+  /// ranks: x + 0 is exact).
+  double sum_blocks(std::vector<double>& per_block) const;
 
   long nodes_;
   double alpha_;
@@ -63,6 +72,7 @@ class Leapfrog {
   /// threads' measured speeds.
   WorkSplit split_;
   std::vector<double> block_kinetic_;    ///< kinetic energy per block, on energy steps [J/m]
+  std::vector<double> block_damping_;    ///< mass-damping loss per block, each step [J/m]
   std::vector<long> prescribed_blocks_;  ///< the blocks that hold prescribed dofs, sorted
   const DomainSplit* domain_ = nullptr;
 };

@@ -163,11 +163,11 @@ void Simulation::step() {
   // 1. The prescribed components of v^{n-1/2} were set by the last step.
   // 2. The force terms f^n.
   scheduler_.run(step, state_, phases_);
+  const bool every_node_watched = keep_prescribed_forces();
   if (bulk_->inverted()) report_instability("inverted");
   clock = Clock::now();
 
   // 3-4. Kick and drift, the halo, then boundary velocities.
-  keep_prescribed_forces();
   leapfrog_.kick_and_drift(state_, bulk_->corners(), dt_, step.energy_step, exec_.team());
   halo_forward();
   clear_nodal_forces();
@@ -176,6 +176,7 @@ void Simulation::step() {
 
   // 5-6. Energy, probes and output at t^n.
   account_energy(step);
+  if (every_node_watched) gather_state();
   lap(clock, phases_.integration);
   const StateView view = this->view();
   for (StepObserver* o : observers_) o->observe(view);
@@ -191,14 +192,27 @@ void Simulation::run() {
 }
 
 void Simulation::enable_domain(int rank, int ranks) {
-  domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock);
+  SharedNodes shared;
+  for (const auto& term : nodal_) term->read_nodes(shared.nodes, shared.every);
+  for (const int32_t d : prescribed_->dofs()) shared.nodes.push_back(d / 2);
+  for (const StepObserver* o : observers_) o->watched_nodes(shared.nodes, shared.every);
+  std::sort(shared.nodes.begin(), shared.nodes.end());
+  shared.nodes.erase(std::unique(shared.nodes.begin(), shared.nodes.end()), shared.nodes.end());
+  domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
   bulk_->set_domain(&domain_);
   leapfrog_.set_domain(&domain_);
+  if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
+}
+
+void Simulation::gather_state() {
+  if (domain_.active()) gather_every_node(domain_, state_, halo_buffer_);
 }
 
 // Under a domain split, only a node's owner has all its corner slots: each
-// rank keeps its own nodes' forces and the ranks add them up (one non-zero each).
-void Simulation::keep_prescribed_forces() {
+// rank keeps its own nodes' forces and the ranks add them up (one non-zero
+// each), in one reduction with the element pass's part sums and rank 0's
+// wish for every node.
+bool Simulation::keep_prescribed_forces() {
   const std::vector<int32_t>& prescribed = prescribed_->dofs();
   const CornerForces corners = bulk_->corners();
   for (std::size_t k = 0; k < prescribed.size(); ++k) {
@@ -208,7 +222,19 @@ void Simulation::keep_prescribed_forces() {
             ? 0.0
             : state_.f[d] + corner_force(*corners.set, corners.slots, d / 2)[d % 2];
   }
-  if (domain_.active()) sum_over_ranks(prescribed_force_);
+  if (!domain_.active()) return false;
+  bool wanted = false;
+  for (const StepObserver* o : observers_) wanted |= o->wants_every_node(step_, dt_);
+  const std::span<double> parts = bulk_->rank_sums();
+  rank_sums_.resize(parts.size() + prescribed_force_.size() + 1);
+  const auto forces = std::copy(parts.begin(), parts.end(), rank_sums_.begin());
+  std::copy(prescribed_force_.begin(), prescribed_force_.end(), forces);
+  rank_sums_.back() = wanted ? 1.0 : 0.0;
+  sum_over_ranks(rank_sums_);
+  std::copy(rank_sums_.begin(), forces, parts.begin());
+  std::copy(forces, forces + std::ptrdiff_t(prescribed_force_.size()), prescribed_force_.begin());
+  bulk_->take_rank_sums();
+  return rank_sums_.back() != 0;
 }
 
 // Only the dofs that the nodal terms load carry a nodal force, so they
@@ -257,7 +283,8 @@ void Simulation::account_energy(const StepContext& step) {
   if (step.energy_step && ledger_.runaway()) report_instability("runaway energy");
 }
 
-void Simulation::report_instability(const char* what) const {
+void Simulation::report_instability(const char* what) {
+  gather_state();  // every rank meets the same instability: the state is the same
   std::ostringstream msg;
   msg.precision(6);
   msg << "unstable at step " << step_ << " (t = " << time() << " s): ";

@@ -62,12 +62,13 @@ class Simulation {
   ///      gravity alongside the elements);
   ///   3. kick and drift: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping
   ///      centred), u^{n+1} = u^n + dt v^{n+1/2}, kept aside;
-  ///   4. halo forward: under a domain decomposition (enable_domain), every
-  ///      rank's u^{n+1}, v^{n+1/2} of its nodes to every rank (a no-op
-  ///      without); then the prescribed components take v(t^{n+1/2}) (and
-  ///      their u^{n+1} follows);
+  ///   4. halo forward: under a domain decomposition (enable_domain), the
+  ///      owners' u^{n+1}, v^{n+1/2} of the halo and of the shared nodes
+  ///      (exchange_after_kick; a no-op without); then the prescribed
+  ///      components take v(t^{n+1/2}) (and their u^{n+1} follows);
   ///   5. the energy ledger at t^n;
-  ///   6. the observers at t^n;
+  ///   6. the observers at t^n (under a domain decomposition, every node
+  ///      gathered first when one of them wants every node this step);
   ///   7. u^{n+1} becomes the displacement.
   /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
   /// displacement and synchronised velocity are known at the same time.
@@ -82,15 +83,22 @@ class Simulation {
   void set_velocity(const std::vector<double>& v);
 
   void add_observer(StepObserver* observer) { observers_.push_back(observer); }
-  /// Drops every observer (the ranks of a domain split but rank 0).
-  void remove_observers() { observers_.clear(); }
 
   /// From the next step on, this process is rank `rank` of `ranks` of a
   /// domain decomposition (domain_split.hpp): it computes its share of the
-  /// elements and nodes and exchanges its nodes after each kick, its state
-  /// staying that of one process bit for bit. Call between steps, after
-  /// relax_prestress; collective: every rank calls it, then steps together.
+  /// elements and nodes and exchanges the halo and the shared nodes after
+  /// each kick, every node it owns, shares or receives staying that of one
+  /// process bit for bit. The shared nodes are those the nodal terms, the
+  /// prescribed dofs and the observers read; the observers then run on
+  /// rank 0 alone (the others drop theirs). Call between steps, after
+  /// relax_prestress and add_observer, with the same case on every rank;
+  /// collective: every rank calls it, then steps together.
   void enable_domain(int rank, int ranks);
+  /// Under a domain decomposition, brings every node's u, v and v_prev from
+  /// its owner to every rank (gather_every_node), so that the whole state
+  /// is the serial one: before a checkpoint or anything else that reads
+  /// every node between steps. Collective; a no-op without.
+  void gather_state();
   /// The split; inactive (one rank) unless enable_domain was called.
   const DomainSplit& domain() const { return domain_; }
 
@@ -158,20 +166,26 @@ class Simulation {
 
  private:
   StepContext context() const;
-  /// The other ranks' u^{n+1} and v^{n+1/2} (exchange_owned_nodes); a
-  /// no-op without domain decomposition. No halo goes back: each rank
-  /// computes its ghost elements itself, so its nodes' forces are whole.
+  /// The owners' u^{n+1} and v^{n+1/2} of this rank's halo and of the
+  /// shared nodes (exchange_after_kick); a no-op without domain
+  /// decomposition. No halo goes back: each rank computes its ghost
+  /// elements itself, so its nodes' forces are whole.
   void halo_forward() {
-    if (domain_.active()) exchange_owned_nodes(domain_, state_, halo_buffer_);
+    if (domain_.active()) exchange_after_kick(domain_, state_, halo_buffer_);
   }
   /// f^n at the prescribed dofs, kept before the kick for their reaction.
-  void keep_prescribed_forces();
+  /// Under a domain decomposition, one reduction over the ranks sums them
+  /// with the element pass's part sums (BulkForceTerm::rank_sums) and
+  /// whether rank 0's observers want every node this step (the return).
+  bool keep_prescribed_forces();
   /// The work of the supports and excitations over the step: the reaction
   /// R = m dv/dt + alpha m v_bar - f^n at each prescribed dof, times v_bar dt.
   double prescribed_work() const;
   void clear_nodal_forces();
   void account_energy(const StepContext& step);
-  [[noreturn]] void report_instability(const char* what) const;
+  /// Collective under a domain decomposition (every rank meets the same
+  /// instability, at the same step).
+  [[noreturn]] void report_instability(const char* what);
 
   const ExecutionContext& exec_;
   Mesh mesh_;
@@ -191,13 +205,14 @@ class Simulation {
   int energy_every_;
 
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
+  std::vector<double> rank_sums_;  ///< keep_prescribed_forces' reduction under a domain split
   std::vector<int32_t> loaded_dofs_;      ///< the dofs the nodal terms add to, sorted
   bool every_dof_loaded_ = false;         ///< some nodal term loads every dof (gravity)
   EnergyLedger ledger_;
   PhaseTimes phases_;
   std::vector<StepObserver*> observers_;
   DomainSplit domain_;               ///< one rank unless enable_domain()
-  std::vector<double> halo_buffer_;  ///< exchange_owned_nodes'
+  std::vector<double> halo_buffer_;  ///< exchange_after_kick's and gather_every_node's
   std::vector<ForceTerm*> static_terms_, static_loads_;  ///< SimulationParts' (into nodal_)
   const double* u_home_ = nullptr;  ///< state_.u's buffer after construction (pin_field_buffers)
   const double* v_home_ = nullptr;  ///< state_.v's
