@@ -1,8 +1,9 @@
 // split_domain (solver/domain_split.hpp): the split of the element parts and
 // nodes among MPI ranks, checked by brute force against its own definition.
 // The bit-identity of a run over ranks rests on one property above all:
-// every element of a node a rank owns is in a part that rank computes, so
-// each owned node sums all its corners in the serial order. The end-to-end
+// every element of a node a rank owns is in a part that rank owns or in one
+// of its ghost runs, so each owned node sums all its corners in the serial
+// order. The end-to-end
 // byte identity is checked by the Mpi.* tests (tests/mpi/mpi_checks.sh);
 // these tests need no MPI.
 #include <gtest/gtest.h>
@@ -84,18 +85,48 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
     }
     EXPECT_EQ(listed, set.nodes);
     EXPECT_EQ(shared_listed, shared.every ? set.nodes : shared.nodes.size());
-    // The property the bit-identity rests on, and no part computed without
-    // a reason: a part is computed iff one of its elements has an owned node.
-    std::set<long> needed;
+    // Its parts: those it owns.
+    std::vector<long> owned_parts;
+    for (long p = 0; p < long(set.part_count()); ++p)
+      if (d.part_owner[std::size_t(p)] == r) owned_parts.push_back(p);
+    EXPECT_EQ(d.parts, owned_parts);
+    // The ghost runs: ascending, apart, whole groups of 8 (the last may end
+    // with the set), outside its parts.
+    std::vector<char> in_run(set.size(), 0);
+    std::size_t computed = 0;
+    for (std::size_t i = 0; i < d.ghost_runs(); ++i) {
+      const std::size_t b = d.ghost_bounds[2 * i], e = d.ghost_bounds[2 * i + 1];
+      EXPECT_LT(b, e);
+      EXPECT_EQ(b % 8, 0u);
+      EXPECT_TRUE(e % 8 == 0 || e == set.size());
+      if (i > 0) EXPECT_GT(b, d.ghost_bounds[2 * i - 1]);
+      for (std::size_t k = b; k < e; ++k) {
+        EXPECT_NE(d.part_owner[std::size_t(part[k])], r) << "element " << k;
+        in_run[k] = 1;
+      }
+      computed += e - b;
+    }
+    // The property the bit-identity rests on: every element of a node it
+    // owns is in one of its parts or in a ghost run; and no run without a
+    // reason: each group of a run holds such an element.
     std::set<uint32_t> ghosts;
-    for (std::size_t k = 0; k < set.size(); ++k)
-      for (int a = 0; a < 3; ++a)
-        if (d.node_owner[node_of(set, k, a)] == r) needed.insert(part[k]);
-    EXPECT_EQ(std::vector<long>(needed.begin(), needed.end()), d.parts);
-    for (std::size_t k = 0; k < set.size(); ++k)
-      if (d.computes(part[k]))
+    std::set<std::size_t> needed_groups;
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const bool mine = d.part_owner[std::size_t(part[k])] == r;
+      bool touches = false;
+      for (int a = 0; a < 3; ++a) touches |= d.node_owner[node_of(set, k, a)] == r;
+      if (mine) ++computed;
+      if (!mine && touches) {
+        EXPECT_TRUE(in_run[k]) << "element " << k << " of an owned node is not computed";
+        needed_groups.insert(k / 8);
+      }
+      if (mine || touches)
         for (int a = 0; a < 3; ++a)
           if (const uint32_t n = node_of(set, k, a); d.node_owner[n] != r) ghosts.insert(n);
+    }
+    for (std::size_t k = 0; k < set.size(); ++k)
+      if (in_run[k]) EXPECT_TRUE(needed_groups.count(k / 8)) << "element " << k;
+    EXPECT_EQ(d.computed_elements, computed);
     halo += ghosts.size();
     // The halo: every ghost node that is not shared comes from its owner,
     // and up to kDirectRanks ranks every other rank's shared nodes; nothing
@@ -145,6 +176,8 @@ TEST(DomainSplit, OneRankComputesEverythingWithoutAHalo) {
   const DomainSplit d = split_domain(set, 0, 1, kNodeBlock);
   EXPECT_FALSE(d.active());
   EXPECT_EQ(d.parts.size(), set.part_count());
+  EXPECT_EQ(d.ghost_runs(), 0u);
+  EXPECT_EQ(d.computed_elements, set.size());
   EXPECT_EQ(d.halo_nodes, 0u);
   EXPECT_DOUBLE_EQ(d.max_over_mean_elements, 1.0);
   check_split(set, 1);
@@ -164,13 +197,16 @@ TEST(DomainSplit, SpaceOrderedPartsGoToTheRanksInBalancedBands) {
     EXPECT_EQ(std::set<int>(d.part_owner.begin(), d.part_owner.end()).size(), std::size_t(ranks));
     EXPECT_GE(d.max_over_mean_elements, 1.0);
     EXPECT_LE(d.max_over_mean_elements, 1.0 + double(ranks) / double(set.part_count()));
-    // Bands of a row-ordered plate touch only their neighbours: the ghost
-    // parts of a rank are few (at most its own plus one on each side here,
-    // a part being 2.5 rows of the 40).
+    // Bands of a row-ordered plate touch only their neighbours: a rank's
+    // ghost elements are few, at most a part on each side here (a part is
+    // 2.5 rows of the 40, the ghost elements of a cut a row or two).
+    const std::size_t part = (set.size() + set.part_count() - 1) / set.part_count();
     for (int r = 0; r < ranks; ++r) {
       const DomainSplit mine = split_domain(set, r, ranks, kNodeBlock);
-      const long own = std::count(d.part_owner.begin(), d.part_owner.end(), r);
-      EXPECT_LE(long(mine.parts.size()), own + 2);
+      std::size_t own = 0;
+      for (long p : mine.parts) own += set.part_begin[std::size_t(p) + 1] - set.part_begin[std::size_t(p)];
+      EXPECT_GE(mine.computed_elements, own);
+      EXPECT_LE(mine.computed_elements, own + 2 * part);
     }
     check_split(set, ranks);
   }
@@ -202,15 +238,15 @@ TEST(DomainSplit, SharedNodesLeaveTheHaloAndComeFromTheirOwners) {
 }
 
 // The definition holds whatever the element order: a shuffled mesh gives
-// worse bands (a rank computes more parts than its own, here all of them:
-// the nodes' lowest elements fall in early parts) but the same guarantees.
+// worse bands (rank 0 computes many more ghost elements: the nodes' lowest
+// elements fall in early parts) but the same guarantees.
 TEST(DomainSplit, AnyElementOrderKeepsEveryOwnedNodesElementsComputed) {
   const ElementSet set = plate(true);
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(ranks);
     check_split(set, ranks);
-    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).parts.size(),
-              split_domain(plate(false), 0, ranks, kNodeBlock).parts.size());
+    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).computed_elements,
+              split_domain(plate(false), 0, ranks, kNodeBlock).computed_elements);
   }
 }
 

@@ -96,13 +96,21 @@ void exchange_with_ranks(const std::vector<int>& peers,
                          const std::vector<std::span<double>>& recvs) {
   if (!g_started || peers.empty()) return;
   constexpr int kHaloTag = 18;
-  std::vector<MPI_Request> requests(2 * peers.size());
+  // Messages between two ranks with one tag arrive in the order sent, so
+  // the pieces of each span match up.
+  std::vector<MPI_Request> requests;
+  const auto post = [&](auto* data, std::size_t size, auto&& start) {
+    for (std::size_t at = 0; at < size; at += kMessageDoubles)
+      start(data + at, int(std::min(kMessageDoubles, size - at)), &requests.emplace_back());
+  };
   for (std::size_t i = 0; i < peers.size(); ++i)
-    MPI_Irecv(recvs[i].data(), int(recvs[i].size()), MPI_DOUBLE, peers[i], kHaloTag,
-              MPI_COMM_WORLD, &requests[i]);
+    post(recvs[i].data(), recvs[i].size(), [&](double* p, int n, MPI_Request* q) {
+      MPI_Irecv(p, n, MPI_DOUBLE, peers[i], kHaloTag, MPI_COMM_WORLD, q);
+    });
   for (std::size_t i = 0; i < peers.size(); ++i)
-    MPI_Isend(sends[i].data(), int(sends[i].size()), MPI_DOUBLE, peers[i], kHaloTag,
-              MPI_COMM_WORLD, &requests[peers.size() + i]);
+    post(sends[i].data(), sends[i].size(), [&](const double* p, int n, MPI_Request* q) {
+      MPI_Isend(p, n, MPI_DOUBLE, peers[i], kHaloTag, MPI_COMM_WORLD, q);
+    });
   MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 }
 

@@ -5,6 +5,7 @@
 /// `fdem` started otherwise never calls MPI and is one rank of one. The MPI
 /// headers stay inside mpi_world.cpp; a build without MPI (FDEM_MPI=OFF)
 /// has the same functions, for one rank.
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
@@ -60,10 +61,19 @@ void gather_from_ranks(std::span<const double> mine, std::span<double> all,
 /// Point to point, every rank with its peers at once: sends[i] to rank
 /// peers[i] and recvs[i] from it (MPI_Isend, MPI_Irecv, then MPI_Waitall),
 /// each pair of ranks listing each other, with the lengths both sides
-/// agree on. Without MPI there are no peers and nothing moves.
+/// agree on, in messages of at most kMessageDoubles. Without MPI there are
+/// no peers and nothing moves.
 void exchange_with_ranks(const std::vector<int>& peers,
                          const std::vector<std::span<const double>>& sends,
                          const std::vector<std::span<double>>& recvs);
+
+/// The longest message exchange_with_ranks sends, 4 kB: OpenMPI sends
+/// messages up to its transports' eager limit at once (4 kB for shared
+/// memory, btl_vader_eager_limit; 8-12 kB for InfiniBand) and longer ones
+/// by a rendezvous, a handshake more. On 2 ranks of this machine the paper
+/// plate's 15 kB a step took 5.5-7 us in one message against 1.9-3 us with
+/// the eager limit raised to 64 kB (docs/performance.md, "MPI").
+constexpr std::size_t kMessageDoubles = 4096 / sizeof(double) - 8;
 
 /// Ends every rank at once with `status` (MPI_Abort), for a rank that cannot
 /// go on while others wait for it.

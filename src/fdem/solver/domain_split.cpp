@@ -1,15 +1,12 @@
 #include "fdem/solver/domain_split.hpp"
 
 #include <algorithm>
+#include <array>
 #include <span>
 
 #include "fdem/core/mpi_world.hpp"
 
 namespace fdem {
-
-bool DomainSplit::computes(long part) const {
-  return std::binary_search(parts.begin(), parts.end(), part);
-}
 
 namespace {
 
@@ -90,24 +87,42 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   d.shared_in_halo = ranks <= kDirectRanks;
   for (const auto& nodes : d.shared_nodes)
     d.shared_counts.push_back(d.shared_in_halo ? 0 : int(4 * nodes.size()));
-  // Each rank's computed parts: those of every element of a node it owns;
-  // its ghost nodes: the other ranks' nodes of those parts' elements. The
-  // halo carries the ghost nodes that are not shared anyway.
+  // Each rank's ghost elements: the other ranks' elements of a node it
+  // owns, by group of 8 (part boundaries fall on groups, so a group is in
+  // one part); its ghost nodes: the other ranks' nodes of its parts'
+  // elements and of its ghost elements. The halo carries the ghost nodes
+  // that are not shared anyway.
   const auto rank_count = static_cast<std::size_t>(ranks);
   std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
-  std::vector<char> computes(static_cast<std::size_t>(parts)), ghost(set.nodes);
+  const std::size_t groups = (elements + 7) / 8;
+  std::vector<char> ghost_group(groups), ghost(set.nodes);
   for (int r = 0; r < ranks; ++r) {
-    std::fill(computes.begin(), computes.end(), 0);
-    for (std::size_t k = 0; k < elements; ++k)
-      for (const uint32_t n : {set.d0[k], set.d1[k], set.d2[k]})
-        if (d.node_owner[n / 2] == r) computes[std::size_t(part_of[k])] = 1;
+    std::fill(ghost_group.begin(), ghost_group.end(), 0);
     std::fill(ghost.begin(), ghost.end(), 0);
-    for (long p = 0; p < parts; ++p) {
-      if (!computes[std::size_t(p)]) continue;
-      if (r == rank) d.parts.push_back(p);
-      for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1]; ++k)
-        for (const uint32_t n : {set.d0[k], set.d1[k], set.d2[k]})
-          if (d.node_owner[n / 2] != r) ghost[n / 2] = 1;
+    for (std::size_t k = 0; k < elements; ++k) {
+      const bool mine = d.part_owner[std::size_t(part_of[k])] == r;
+      const std::array<uint32_t, 3> nodes = {set.d0[k] / 2, set.d1[k] / 2, set.d2[k] / 2};
+      const bool touches = std::any_of(nodes.begin(), nodes.end(),
+                                       [&](uint32_t n) { return d.node_owner[n] == r; });
+      if (!mine && !touches) continue;
+      if (!mine) ghost_group[k / 8] = 1;
+      for (const uint32_t n : nodes)
+        if (d.node_owner[n] != r) ghost[n] = 1;
+    }
+    if (r == rank) {
+      for (long p = 0; p < parts; ++p)
+        if (d.part_owner[std::size_t(p)] == r) d.parts.push_back(p);
+      for (std::size_t g = 0; g < groups; ++g) {
+        if (!ghost_group[g]) continue;
+        if (d.ghost_bounds.empty() || d.ghost_bounds.back() != 8 * g) {
+          d.ghost_bounds.push_back(8 * g);
+          d.ghost_bounds.push_back(0);
+        }
+        d.ghost_bounds.back() = std::min(8 * g + 8, elements);
+      }
+      d.computed_elements = owned_elements[std::size_t(r)];
+      for (std::size_t i = 0; i < d.ghost_bounds.size(); i += 2)
+        d.computed_elements += d.ghost_bounds[i + 1] - d.ghost_bounds[i];
     }
     for (std::size_t n = 0; n < set.nodes; ++n) {
       if (!ghost[n]) continue;

@@ -12,18 +12,20 @@
 /// the kick (Leapfrog::kNodeBlock nodes, in space order too): a block
 /// belongs to the rank that owns the part of its first node's
 /// lowest-numbered element, so that each block's kinetic energy and mass
-/// damping are summed by one rank. Each rank computes its own parts and the
-/// ghost parts, those holding any other element of a node it owns, so that
+/// damping are summed by one rank. Each rank computes its own parts and its
+/// ghost elements, the other ranks' elements of the nodes it owns (in runs
+/// of whole groups of 8, the SIMD lanes' unit of the corner slots), so that
 /// every node it owns sums all of its corner slots, in the serial order,
-/// and it kicks its own blocks only.
+/// and it kicks its own blocks only. Its parts' sums (damping power, strain
+/// energy) are whole; the ghost elements' sums are dropped.
 ///
 /// Two exchanges after each kick carry u^{n+1} and v^{n+1/2} from the
 /// nodes' owners (exchange_after_kick):
 ///  - the halo, point to point: each rank's ghost nodes (the other ranks'
-///    nodes of the elements it computes), from their owners;
+///    nodes of its parts' elements and of its ghost elements), from their
+///    owners;
 ///  - the shared nodes, to every rank: the nodes that the nodal terms
-///    (contact, tractions, absorbing edges), the prescribed dofs and the
-///    observers read. Up to kDirectRanks ranks they travel point to point,
+///    (contact, tractions, absorbing edges) and the observers read. Up to kDirectRanks ranks they travel point to point,
 ///    in the halo messages, every rank being a peer of every other; beyond,
 ///    in one Allgatherv (on 2 ranks of this machine, OpenMPI's Allgatherv
 ///    took 5 us a step against 1 us for the point-to-point exchange: see
@@ -60,7 +62,13 @@ struct DomainSplit {
   int rank = 0;
   int ranks = 1;
   std::vector<int> part_owner;  ///< the rank that owns each element part
-  std::vector<long> parts;      ///< the parts this rank computes (owned and ghost), ascending
+  std::vector<long> parts;      ///< the parts this rank owns, ascending
+  /// Its ghost elements: runs [ghost_bounds[2 i], ghost_bounds[2 i + 1]) of
+  /// whole groups of 8 elements (the last may end with the set), ascending,
+  /// in no part it owns, together holding every element of another rank's
+  /// part that has a node this rank owns.
+  std::vector<std::size_t> ghost_bounds;
+  std::size_t computed_elements = 0;  ///< its parts' elements and its ghost runs'
   std::vector<int> node_owner;  ///< the rank that owns each node (its block's)
   std::vector<long> blocks;     ///< node blocks this rank owns and kicks, ascending
   long node_block = 1;          ///< nodes per block
@@ -79,13 +87,14 @@ struct DomainSplit {
   /// Every rank's nodes, ascending (gather_every_node).
   std::vector<std::vector<int32_t>> owned_nodes;
   double max_over_mean_elements = 1;  ///< the largest rank's owned elements over the mean
-  /// Ghost nodes summed over the ranks: nodes of a rank's computed elements
-  /// that another rank owns (what the halo carries, each node once per
-  /// rank that receives it).
+  /// Ghost nodes summed over the ranks: the other ranks' nodes of a rank's
+  /// parts' elements and of its ghost elements (what the halo and the
+  /// shared nodes bring it, each node once per rank that receives it).
   std::size_t halo_nodes = 0;
 
   bool active() const { return ranks > 1; }
-  bool computes(long part) const;  ///< whether this rank computes `part`
+  /// Ghost runs.
+  std::size_t ghost_runs() const { return ghost_bounds.size() / 2; }
   /// Whether this rank owns node block `b`.
   bool owns_block(long b) const { return node_owner[std::size_t(b * node_block)] == rank; }
 };

@@ -48,7 +48,8 @@ class ElementForces final : public BulkForceTerm {
   const StableStep& stable_step() const override { return stable_; }
   void set_domain(const DomainSplit* domain) override {
     domain_ = domain;
-    split_ = WorkSplit(domain ? long(domain->parts.size()) : long(set_.part_count()));
+    split_ = WorkSplit(domain ? long(domain->parts.size() + domain->ghost_runs())
+                              : long(set_.part_count()));
     rank_sums_.assign(domain ? 3 * set_.part_count() : 0, 0.0);
   }
   std::span<double> rank_sums() override { return rank_sums_; }

@@ -376,14 +376,22 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   PassSums part_sums[kMaxParts];
   const std::size_t* part_begin = set.part_begin.data();
   // Units [first, last) of the split: parts, or under a domain split the
-  // parts this rank computes, in runs of consecutive parts.
+  // parts this rank owns, in runs of consecutive parts, then its ghost runs,
+  // each one unit (a part of its own, whose sums are dropped).
   const auto run_units = [&](const auto& run_parts, long first, long last) {
     if (!domain) return run_parts(first, last);
-    for (long i = first; i < last;) {
+    const long owned = long(domain->parts.size());
+    for (long i = first; i < std::min(last, owned);) {
       long j = i + 1;
-      while (j < last && domain->parts[std::size_t(j)] == domain->parts[std::size_t(j - 1)] + 1) ++j;
+      while (j < std::min(last, owned) &&
+             domain->parts[std::size_t(j)] == domain->parts[std::size_t(j - 1)] + 1)
+        ++j;
       run_parts(domain->parts[std::size_t(i)], domain->parts[std::size_t(j - 1)] + 1);
       i = j;
+    }
+    for (long i = std::max(first, owned); i < last; ++i) {
+      PassSums dropped;
+      range(s, &domain->ghost_bounds[2 * std::size_t(i - owned)], 0, 1, c, u, v, slots, &dropped);
     }
   };
   const auto run_parts = [&](long first, long last) {
@@ -400,7 +408,7 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   };
   // Elements write their own slots only: the end of the pass is the only
   // synchronisation.
-  const long units = domain ? long(domain->parts.size()) : parts;
+  const long units = domain ? long(domain->parts.size() + domain->ghost_runs()) : parts;
   if (run_parallel(team, long(set.size()))) {
     split.run(team, [&](long first, long last) {
       if (first == 0) alongside();  // member 0: the only range that starts at 0

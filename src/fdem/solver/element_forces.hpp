@@ -35,10 +35,11 @@ struct ElementPass {
 /// is timed with them, so that the split balances it too: work that reads
 /// u and v and writes no corner slot, such as the contact forces.
 /// Allocates nothing once `split` has run. With a `domain` (domain
-/// decomposition, domain_split.hpp) only the parts this rank computes, the
-/// units of `split` being those parts; the pass then returns no sums but
-/// writes each part's into `domain_sums` (3 per part: damping power, strain
-/// energy, inverted elements) where this rank owns the part, 0 elsewhere,
+/// decomposition, domain_split.hpp) only the parts this rank owns and its
+/// ghost runs, the units of `split` being those parts then those runs; the
+/// pass then returns no sums but writes each part's into `domain_sums` (3
+/// per part: damping power, strain energy, inverted elements) where this
+/// rank owns the part, 0 elsewhere (the ghost runs' sums are dropped),
 /// for the caller to sum over the ranks (exact: one value each) and to add
 /// up with pass_of_part_sums, in part order as without. Instantiated for
 /// MunjizaLaw and LinearLaw (material/element_laws.hpp).

@@ -194,7 +194,6 @@ void Simulation::run() {
 void Simulation::enable_domain(int rank, int ranks) {
   SharedNodes shared;
   for (const auto& term : nodal_) term->read_nodes(shared.nodes, shared.every);
-  for (const int32_t d : prescribed_->dofs()) shared.nodes.push_back(d / 2);
   for (const StepObserver* o : observers_) o->watched_nodes(shared.nodes, shared.every);
   std::sort(shared.nodes.begin(), shared.nodes.end());
   shared.nodes.erase(std::unique(shared.nodes.begin(), shared.nodes.end()), shared.nodes.end());

@@ -88,8 +88,10 @@ class Simulation {
   /// domain decomposition (domain_split.hpp): it computes its share of the
   /// elements and nodes and exchanges the halo and the shared nodes after
   /// each kick, every node it owns, shares or receives staying that of one
-  /// process bit for bit. The shared nodes are those the nodal terms, the
-  /// prescribed dofs and the observers read; the observers then run on
+  /// process bit for bit. The shared nodes are those the nodal terms and
+  /// the observers read (the prescribed dofs need none: every rank sets
+  /// their velocities, and their u follows on every rank alike; their
+  /// forces come in the step's reduction); the observers then run on
   /// rank 0 alone (the others drop theirs). Call between steps, after
   /// relax_prestress and add_observer, with the same case on every rank;
   /// collective: every rank calls it, then steps together.
