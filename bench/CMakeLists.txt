@@ -5,3 +5,6 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fdem_lib benchmark::benchmark)
 endforeach()
+# Not a benchmark: the domain split's loads for the MPI scaling model.
+add_executable(domain_split_stats ${CMAKE_CURRENT_SOURCE_DIR}/domain_split_stats.cpp)
+target_link_libraries(domain_split_stats PRIVATE fdem_lib)

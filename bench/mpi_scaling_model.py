@@ -1,77 +1,101 @@
 #!/usr/bin/python3
-"""The model of docs/performance.md ("MPI"): time per step of a plate of E
-elements on R ranks, compute against exchange, on a typical InfiniBand
-cluster (100 Gb/s EDR/HDR100: MPI latency alpha = 1.5 us, bandwidth
-beta = 12 GB/s; the figures of the Ohio State micro-benchmarks on such
-fabrics), for fdem's element-step cost t_e = 5.6 ns at one thread (the
-quiet-machine median of docs/performance.md's Status) and a replicated share
-of the step (contact, boundary terms, energy, observers) of s = 0.1 of the
-serial step.
+"""The model of docs/performance.md ("MPI"): time per step of a plate on R
+ranks of one thread, compute against exchange, on a typical InfiniBand
+cluster (100 Gb/s EDR/HDR100: MPI latency ALPHA = 1.5 us per message,
+bandwidth BETA = 12 GB/s; the figures of the Ohio State micro-benchmarks on
+such fabrics), from the loads that fdem's own split gives each rank:
 
-    /usr/bin/python3 bench/mpi_scaling_model.py
+    build/bench/domain_split_stats CASE [--set ...] -- 2 4 8 ... > STATS
+    /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US
 
-Two designs:
-- "halo": the next stage, a ghost layer of one node row per block edge
-  (RCB blocks: a square block of E/R elements has ~sqrt(E / (2.4 R)) nodes
-  along a side, 2.4 elements per node-square as on the paper's mesh), up to
-  8 neighbour messages of 32 bytes per ghost node, and one fused allreduce of
-  log2(R) latency rounds (part sums, prescribed forces, the stop flag);
-  the replicated share divided too.
-- "gather": this first stage, an allgather of every node (32 bytes a node,
-  E / 2 nodes) to every rank ((R-1)/R of it through each link), three
-  allreduces, and the replicated share s on every rank.
+STATS is the tool's table (per R: the busiest rank's computed elements over
+the mean, the bytes it receives per step, its peers, the shared nodes, the
+bytes of the step's reduction); REPLICATED_US is the work every rank repeats
+each step (the contact and the nodal terms, measured on one rank: the
+contact phases of summary.json per step). One step of the rank with the
+most work:
+
+    compute    = T_E * computed elements + REPLICATED_US
+    halo       = peers * ALPHA + halo bytes / BETA (point to point)
+    shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
+                 ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
+    reduction  = ceil(log2 R) * (ALPHA + reduced bytes / BETA)
+                 (recursive doubling: the part sums, the prescribed forces
+                 and the observers' flag, one MPI_Allreduce)
+    agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
+                 16 steps)
+
+and the serial step is T_E * E + REPLICATED_US. T_E = 5.6 ns is fdem's
+element-step at one thread on the paper plate (docs/performance.md, Status),
+for every rank size: a rank's smaller share fits its caches better, which
+the model does not credit. Weak scaling keeps the busiest rank's load of
+R = 32 (bands across y: a taller plate of the same width gives each rank
+the same band) and grows only the log2 R terms.
 """
 import math
+import sys
 
 ALPHA = 1.5e-6   # s, MPI latency of one message
 BETA = 12e9      # bytes/s
 T_E = 5.6e-9     # s per element-step, one thread
-SHARE = 0.1      # replicated share of the serial step in the first stage
+DIRECT_RANKS = 8  # kDirectRanks (solver/domain_split.hpp)
 
 
-def halo_step(e, r):
-    compute = T_E * e / r
-    if r == 1:
-        return compute, 0.0
-    side = math.sqrt(e / r / 2.4)
-    ghost_nodes = 4 * side
-    exchange = 8 * ALPHA + 32 * ghost_nodes / BETA + ALPHA * math.log2(r)
-    return compute, exchange
+def read_stats(path):
+    rows = {}
+    for line in open(path):
+        f = line.split()
+        if len(f) == 10 and f[0].isdigit():
+            r = int(f[0])
+            rows[r] = dict(elements=int(f[1]), computed=float(f[4]), received=int(f[5]),
+                           peers=int(f[6]), shared=int(f[7]), reduced=int(f[9]))
+    return rows
 
 
-def gather_step(e, r):
-    serial = T_E * e
-    compute = serial * (1 - SHARE) / r + serial * SHARE
-    if r == 1:
-        return serial, 0.0
-    exchange = (r - 1) * ALPHA + (r - 1) / r * 32 * e / 2 / BETA + 3 * ALPHA * math.log2(r)
-    return compute, exchange
+def step(row, r, replicated, per_rank=None):
+    e = row["elements"]
+    computed = row["computed"] * (per_rank if per_rank else e / r)
+    rounds = math.ceil(math.log2(r))
+    shared_bytes = 32 * row["shared"]
+    halo_bytes = row["received"] - (0 if r <= DIRECT_RANKS else shared_bytes * (r - 1) // r)
+    halo = row["peers"] * ALPHA + halo_bytes / BETA
+    shared = 0.0 if r <= DIRECT_RANKS else rounds * ALPHA + shared_bytes * (r - 1) / r / BETA
+    reduction = rounds * (ALPHA + row["reduced"] / BETA)
+    agreement = rounds * ALPHA / 16
+    return T_E * computed + replicated, halo + shared + reduction + agreement
 
 
-def efficiency(step, e, r):
-    compute, exchange = step(e, r)
-    return T_E * e / r / (compute + exchange)
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    rows = read_stats(sys.argv[1])
+    replicated = float(sys.argv[2]) * 1e-6
+    e = next(iter(rows.values()))["elements"]
+    serial = T_E * e + replicated
+    print(f"strong scaling, {e:,} elements, {replicated * 1e6:.1f} us replicated a step")
+    print(f"{'R':>5} {'efficiency':>10} {'us/step':>9} {'compute':>8} {'exchange':>9}")
+    for r, row in sorted(rows.items()):
+        c, x = step(row, r, replicated)
+        print(f"{r:5d} {serial / r / (c + x):10.1%} {1e6 * (c + x):9.1f} {1e6 * c:8.1f} {1e6 * x:9.1f}")
+    if 32 in rows:
+        per_rank = e / 32
+        one = T_E * per_rank + replicated
+        print(f"\nweak scaling, {per_rank:,.0f} elements per rank (the loads of R = 32)")
+        for r in (32, 64, 128, 256):
+            c, x = step(rows[32], r, replicated, per_rank)
+            print(f"{r:5d} {one / (c + x):10.1%}")
+        print("\nelements per rank below which the exchange exceeds the compute "
+              "(the loads of R = 32 and 256 kept)")
+        for r in (32, 256):
+            if r not in rows:
+                continue
+            per = 100.0
+            while True:
+                c, x = step(rows[r], r, replicated, per)
+                if c - replicated >= x:
+                    break
+                per *= 1.05
+            print(f"  R = {r}: {per:,.0f}")
 
 
-def crossover(step, r):
-    """Elements per rank below which the exchange takes longer than the compute."""
-    e = 1.0
-    while True:
-        compute, exchange = step(e * r, r)
-        if compute >= exchange:
-            return e
-        e *= 1.05
-
-
-print("strong scaling, E = 1,000,000 elements: parallel efficiency")
-print(f"{'R':>5} {'halo':>8} {'gather':>8}   {'halo us/step':>14} {'(exchange)':>10}")
-for r in (1, 2, 8, 32, 64, 128, 256):
-    c, x = halo_step(1e6, r)
-    print(f"{r:5d} {efficiency(halo_step, 1e6, r):8.1%} {efficiency(gather_step, 1e6, r):8.1%}"
-          f"   {1e6 * (c + x):14.1f} {1e6 * x:10.1f}")
-print("\nweak scaling, 31,250 elements per rank (1M at R = 32): efficiency")
-for r in (1, 32, 64, 128, 256):
-    print(f"{r:5d} {efficiency(halo_step, 31250 * r, r):8.1%} {efficiency(gather_step, 31250 * r, r):8.1%}")
-print("\nelements per rank below which the exchange exceeds the compute (halo):")
-for r in (32, 256):
-    print(f"  R = {r}: {crossover(halo_step, r):,.0f}")
+main()

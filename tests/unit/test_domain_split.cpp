@@ -126,7 +126,9 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
     }
     for (std::size_t k = 0; k < set.size(); ++k)
       if (in_run[k]) EXPECT_TRUE(needed_groups.count(k / 8)) << "element " << k;
-    EXPECT_EQ(d.computed_elements, computed);
+    EXPECT_EQ(d.loads, first.loads);
+    EXPECT_EQ(d.loads[std::size_t(r)].computed_elements, computed);
+    EXPECT_EQ(d.loads[std::size_t(r)].peers, int(d.peers.size()));
     halo += ghosts.size();
     // The halo: every ghost node that is not shared comes from its owner,
     // and up to kDirectRanks ranks every other rank's shared nodes; nothing
@@ -160,6 +162,11 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
     std::size_t count = 0;  // and each node once
     for (const auto& nodes : d.recv_nodes) count += nodes.size();
     EXPECT_EQ(count, expected_count);
+    std::size_t others_shared = 0;
+    for (int q = 0; q < ranks; ++q)
+      if (q != r) others_shared += d.shared_nodes[std::size_t(q)].size();
+    EXPECT_EQ(d.loads[std::size_t(r)].received_nodes,
+              d.shared_in_halo ? count : count + others_shared);
     for (std::size_t i = 0; i < d.peers.size(); ++i)  // no empty message
       EXPECT_FALSE(d.send_nodes[i].empty() && d.recv_nodes[i].empty());
     // The node blocks kicked: exactly those it owns, whole.
@@ -177,7 +184,7 @@ TEST(DomainSplit, OneRankComputesEverythingWithoutAHalo) {
   EXPECT_FALSE(d.active());
   EXPECT_EQ(d.parts.size(), set.part_count());
   EXPECT_EQ(d.ghost_runs(), 0u);
-  EXPECT_EQ(d.computed_elements, set.size());
+  EXPECT_EQ(d.loads.at(0).computed_elements, set.size());
   EXPECT_EQ(d.halo_nodes, 0u);
   EXPECT_DOUBLE_EQ(d.max_over_mean_elements, 1.0);
   check_split(set, 1);
@@ -205,8 +212,8 @@ TEST(DomainSplit, SpaceOrderedPartsGoToTheRanksInBalancedBands) {
       const DomainSplit mine = split_domain(set, r, ranks, kNodeBlock);
       std::size_t own = 0;
       for (long p : mine.parts) own += set.part_begin[std::size_t(p) + 1] - set.part_begin[std::size_t(p)];
-      EXPECT_GE(mine.computed_elements, own);
-      EXPECT_LE(mine.computed_elements, own + 2 * part);
+      EXPECT_GE(mine.loads[std::size_t(r)].computed_elements, own);
+      EXPECT_LE(mine.loads[std::size_t(r)].computed_elements, own + 2 * part);
     }
     check_split(set, ranks);
   }
@@ -245,8 +252,8 @@ TEST(DomainSplit, AnyElementOrderKeepsEveryOwnedNodesElementsComputed) {
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(ranks);
     check_split(set, ranks);
-    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).computed_elements,
-              split_domain(plate(false), 0, ranks, kNodeBlock).computed_elements);
+    EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).loads[0].computed_elements,
+              split_domain(plate(false), 0, ranks, kNodeBlock).loads[0].computed_elements);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "fdem/run/run_summary.hpp"
 
+#include <algorithm>
+
 #include <sys/resource.h>
 
 #include <filesystem>
@@ -226,9 +228,20 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
   if (r.fields) j["output"] = {{"fields_written", r.fields->count()}};
   if (r.ranks > 1) {
     const DomainSplit& d = sim.domain();
+    std::size_t computed = 0, received = 0;
+    int peers = 0;
+    for (const RankLoad& load : d.loads) {
+      computed = std::max(computed, load.computed_elements);
+      received = std::max(received, load.received_nodes);
+      peers = std::max(peers, load.peers);
+    }
+    const double mean = double(sim.mesh().element_count()) / r.ranks;
     j["parallel"] = {{"ranks", r.ranks},
                      {"max_over_mean_elements", d.max_over_mean_elements},
-                     {"halo_nodes", d.halo_nodes}};
+                     {"halo_nodes", d.halo_nodes},
+                     {"max_computed_over_mean_elements", double(computed) / mean},
+                     {"max_received_bytes_per_step", 4 * sizeof(double) * received},
+                     {"max_peers", peers}};
   }
   const CheckpointLog& k = r.checkpoints;
   j["checkpoint"] = {{"file", "checkpoint.bin"},

@@ -96,6 +96,7 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
   const std::size_t groups = (elements + 7) / 8;
   std::vector<char> ghost_group(groups), ghost(set.nodes);
+  std::vector<char> receives_from(rank_count * rank_count, 0);  ///< [r][q]: r receives from q
   for (int r = 0; r < ranks; ++r) {
     std::fill(ghost_group.begin(), ghost_group.end(), 0);
     std::fill(ghost.begin(), ghost.end(), 0);
@@ -109,29 +110,42 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
       for (const uint32_t n : nodes)
         if (d.node_owner[n] != r) ghost[n] = 1;
     }
-    if (r == rank) {
+    RankLoad& load = d.loads.emplace_back();
+    load.computed_elements = owned_elements[std::size_t(r)];
+    for (std::size_t g = 0; g < groups; ++g) {
+      if (!ghost_group[g]) continue;
+      load.computed_elements += std::min(8 * g + 8, elements) - 8 * g;
+      if (r != rank) continue;
+      if (d.ghost_bounds.empty() || d.ghost_bounds.back() != 8 * g) {
+        d.ghost_bounds.push_back(8 * g);
+        d.ghost_bounds.push_back(0);
+      }
+      d.ghost_bounds.back() = std::min(8 * g + 8, elements);
+    }
+    if (r == rank)
       for (long p = 0; p < parts; ++p)
         if (d.part_owner[std::size_t(p)] == r) d.parts.push_back(p);
-      for (std::size_t g = 0; g < groups; ++g) {
-        if (!ghost_group[g]) continue;
-        if (d.ghost_bounds.empty() || d.ghost_bounds.back() != 8 * g) {
-          d.ghost_bounds.push_back(8 * g);
-          d.ghost_bounds.push_back(0);
-        }
-        d.ghost_bounds.back() = std::min(8 * g + 8, elements);
-      }
-      d.computed_elements = owned_elements[std::size_t(r)];
-      for (std::size_t i = 0; i < d.ghost_bounds.size(); i += 2)
-        d.computed_elements += d.ghost_bounds[i + 1] - d.ghost_bounds[i];
+    // What it receives: its halo from their owners, and every other
+    // rank's shared nodes (up to kDirectRanks in the halo messages).
+    char* const from = &receives_from[std::size_t(r) * rank_count];
+    for (int q = 0; q < ranks; ++q) {
+      if (q == r) continue;
+      load.received_nodes += d.shared_nodes[std::size_t(q)].size();
+      from[q] = d.shared_in_halo && !d.shared_nodes[std::size_t(q)].empty();
     }
     for (std::size_t n = 0; n < set.nodes; ++n) {
       if (!ghost[n]) continue;
       ++d.halo_nodes;
       if (is_shared[n]) continue;
+      ++load.received_nodes;
+      from[d.node_owner[n]] = 1;
       if (r == rank) recv[std::size_t(d.node_owner[n])].push_back(int32_t(n));
       else if (d.node_owner[n] == rank) send[std::size_t(r)].push_back(int32_t(n));
     }
   }
+  for (std::size_t r = 0; r < rank_count; ++r)
+    for (std::size_t q = 0; q < rank_count; ++q)
+      d.loads[r].peers += receives_from[r * rank_count + q] || receives_from[q * rank_count + r];
   for (int q = 0; q < ranks; ++q) {
     if (q != rank && d.shared_in_halo) {
       const auto& mine = d.shared_nodes[std::size_t(rank)];

@@ -58,6 +58,14 @@ struct SharedNodes {
 /// The most ranks whose shared nodes travel in the halo messages.
 constexpr int kDirectRanks = 8;
 
+/// What one rank of a split computes and receives each step.
+struct RankLoad {
+  bool operator==(const RankLoad&) const = default;
+  std::size_t computed_elements = 0;  ///< its parts' elements and its ghost runs'
+  std::size_t received_nodes = 0;     ///< halo and others' shared nodes it receives (4 doubles each)
+  int peers = 0;                      ///< ranks it exchanges halo messages with
+};
+
 struct DomainSplit {
   int rank = 0;
   int ranks = 1;
@@ -68,7 +76,7 @@ struct DomainSplit {
   /// in no part it owns, together holding every element of another rank's
   /// part that has a node this rank owns.
   std::vector<std::size_t> ghost_bounds;
-  std::size_t computed_elements = 0;  ///< its parts' elements and its ghost runs'
+  std::vector<RankLoad> loads;  ///< every rank's, the same on every rank
   std::vector<int> node_owner;  ///< the rank that owns each node (its block's)
   std::vector<long> blocks;     ///< node blocks this rank owns and kicks, ascending
   long node_block = 1;          ///< nodes per block

@@ -9,11 +9,11 @@ namespace fdem {
 /// Nodal fields as flat arrays of 2 values per node, interleaved x, y.
 /// Nodes [0, owned) belong to this process; nodes [owned, owned + ghosts)
 /// are to be copies of other processes' nodes that a halo exchange fills.
-/// Today every process holds every node (ghosts = 0): a run over MPI ranks
-/// (solver/domain_split.hpp) splits the work of the element pass and the
-/// kick, not this storage, and exchanges the owned nodes' u and v after
-/// each kick. Force terms read u and v and add to f; only the integrator
-/// writes u, v and their next values.
+/// Today every process holds arrays of every node (ghosts = 0): a run over
+/// MPI ranks (solver/domain_split.hpp) splits the work and the exchange,
+/// not this storage; its DomainSplit says which nodes a rank owns and which
+/// it receives, and the others go stale there. Force terms read u and v and
+/// add to f; only the integrator writes u, v and their next values.
 struct NodalState {
   std::size_t owned = 0;   ///< nodes this process integrates
   std::size_t ghosts = 0;  ///< halo copies after them (0 without domain decomposition)

@@ -1,0 +1,73 @@
+// The domain split of a case for a list of rank counts, without MPI: what
+// each rank would compute and receive per step (DomainSplit::loads), the
+// inputs of the scaling model (bench/mpi_scaling_model.py, docs/performance.md
+// "MPI"). Builds the model as `fdem run` does (mesh from the cache), with its
+// probes, so that the shared nodes are a run's.
+//   build/bench/domain_split_stats CASE [--set key=value ...] -- R1 R2 ...
+// Prints one row per R: elements, parts, the largest rank's owned and
+// computed elements over the mean, its received bytes per step, its peers,
+// the shared nodes, halo_nodes and the bytes of the step's one reduction.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fdem/core/execution_context.hpp"
+#include "fdem/model/case_input.hpp"
+#include "fdem/model/mesh_builder.hpp"
+#include "fdem/model/model_builder.hpp"
+#include "fdem/solver/simulation.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<std::string> overrides;
+  std::vector<int> ranks;
+  bool after_dash = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") after_dash = true;
+    else if (after_dash) ranks.push_back(std::atoi(a.c_str()));
+    else if (a == "--set" && i + 1 < argc) overrides.push_back(argv[++i]);
+  }
+  if (argc < 2 || ranks.empty()) {
+    std::fprintf(stderr, "usage: domain_split_stats CASE [--set key=value ...] -- R1 R2 ...\n");
+    return 2;
+  }
+  try {
+    std::string resolved;
+    const fdem::Case c = fdem::read_case(argv[1], overrides, &resolved);
+    fdem::ExecutionContext exec(1);
+    fdem::SimulationParts parts = fdem::build_simulation_parts(c, fdem::build_mesh(c));
+    const std::size_t prescribed = parts.prescribed->dofs().size();
+    fdem::Simulation sim(std::move(parts), exec);
+    const std::string scratch =
+        (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
+    const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
+    const std::size_t elements = sim.mesh().element_count();
+    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %11s %10s\n", "R", "elements", "parts",
+                "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "halo_nodes",
+                "reduced_B");
+    for (const int r : ranks) {
+      sim.enable_domain(0, r);
+      const fdem::DomainSplit& d = sim.domain();
+      std::size_t computed = 0, received = 0, shared = 0;
+      int peers = 0;
+      for (const fdem::RankLoad& load : d.loads) {
+        computed = std::max(computed, load.computed_elements);
+        received = std::max(received, load.received_nodes);
+        peers = std::max(peers, load.peers);
+      }
+      for (const auto& nodes : d.shared_nodes) shared += nodes.size();
+      const double mean = double(elements) / r;
+      // The step's reduction: 3 sums per part, the prescribed forces, one flag.
+      const std::size_t reduced = 8 * (3 * d.part_owner.size() + prescribed + 1);
+      std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %11zu %10zu\n", r, elements,
+                  d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
+                  32 * received, peers, shared, d.halo_nodes, reduced);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "domain_split_stats: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
