@@ -165,6 +165,16 @@ int run_command(int argc, char** argv) {
     return fdem::exit_bad_input;
   }
 
+  // Under mpirun -np R > 1 every rank reads the case before run_case, whose
+  // first collective is the agreement on the set-up (max_over_ranks of the
+  // ranks' statuses): a rank that fails to read it (a file it alone cannot
+  // read) joins that agreement with its status, so that no rank waits for
+  // it; rank 0 then names the status.
+  bool reading_case = false;
+  const auto agreed = [&](int status) {
+    if (reading_case && fdem::mpi_ranks() > 1) fdem::max_over_ranks(status);
+    return status;
+  };
   try {
     for (const CLI::Option* o : {run_output, mesh_output, sweep_output}) refuse_empty(o, output);
     if (*mesh || *report) {
@@ -180,6 +190,7 @@ int run_command(int argc, char** argv) {
     }
     fdem::RunOptions options;
     options.resume = !resume_dir.empty();
+    reading_case = true;
     const fdem::Case c = options.resume
                              ? fdem::read_resume_case(resume_dir, &options.resolved_toml)
                              : fdem::read_case(case_path, overrides, &options.resolved_toml);
@@ -188,21 +199,22 @@ int run_command(int argc, char** argv) {
     // Under mpirun -np R > 1: the model split over the ranks; rank 0 reports.
     options.split_over_ranks = fdem::mpi_ranks() > 1;
     options.quiet = quiet || fdem::mpi_rank() > 0;
+    reading_case = false;
     return fdem::run_case(c, options);
   } catch (const fdem::InputError& e) {
     // Every rank of an MPI job reads the same input: rank 0 says it once.
     if (fdem::mpi_rank() == 0) std::fprintf(stderr, "fdem: %s\n", e.what());
-    return fdem::exit_bad_input;
+    return agreed(fdem::exit_bad_input);
   } catch (const fdem::OutputError& e) {
     std::fprintf(stderr, "fdem: %s\n", e.what());
-    return fdem::exit_io;
+    return agreed(fdem::exit_io);
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the file system refuses (File name too long), met outside a run.
     std::fprintf(stderr, "fdem: %s\n", e.what());
-    return fdem::exit_io;
+    return agreed(fdem::exit_io);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fdem: internal error (a bug in fdem): %s\n", e.what());
-    return fdem::exit_internal;
+    return agreed(fdem::exit_internal);
   }
 }
 

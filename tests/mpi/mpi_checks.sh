@@ -113,6 +113,17 @@ error_on_one_rank)
   timeout 60 "$MPIRUN" -np 3 "$FDEM" run "$CASE" -o /dev/null/out "${FINE[@]}" 2>"$WORK/io.err"
   status=$?; [ $status = 4 ] || fail "unwritable folder: exit $status, not 4: $(cat "$WORK/io.err")"
   grep -q "cannot create output folder" "$WORK/io.err" || fail "no message"
+  # A folder another fdem is writing (rank 0 alone checks a fresh run's lock;
+  # every rank probes it for a resume, side by side): exit 2, no rank left waiting.
+  "$FDEM" run "$CASE" -o "$WORK/busy" "${FINE[@]}" "${LONG[@]}" --set time.duration=4e-3 2>/dev/null &
+  writer=$!
+  trap 'kill -9 $writer 2>/dev/null; wait $writer 2>/dev/null; rm -rf "$WORK"' EXIT
+  for _ in $(seq 600); do [ -f "$WORK/busy/summary.json" ] && break; sleep 0.05; done
+  timeout 60 "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/busy" "${FINE[@]}" 2>"$WORK/busy.err"
+  status=$?; [ $status = 2 ] || fail "a folder being written: exit $status, not 2: $(cat "$WORK/busy.err")"
+  timeout 60 "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/busy" --threads 1 --quiet 2>"$WORK/busy2.err"
+  status=$?; [ $status = 2 ] || fail "resuming a folder being written: exit $status, not 2: $(cat "$WORK/busy2.err")"
+  kill -TERM $writer; wait $writer
   # Instability (the same state on every rank): exit 3.
   "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/unstable" "${FINE[@]}" --set time.dt=4e-8 \
     --set time.allow_unstable=true 2>"$WORK/unstable.err"

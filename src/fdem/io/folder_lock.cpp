@@ -54,7 +54,10 @@ void check_folder_unlocked(const std::string& dir) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return;  // no lock file: nobody has locked the folder
   expect_own_file(fd, path);
-  const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  // A shared probe: probes side by side (the ranks of one MPI job resuming
+  // a folder) do not see each other as the holder; a writer's exclusive
+  // lock still refuses it.
+  const bool free = ::flock(fd, LOCK_SH | LOCK_NB) == 0;
   if (!free && errno == EWOULDBLOCK) {
     const InputError error = held(dir, fd);
     ::close(fd);

@@ -13,7 +13,8 @@ std::string lock_file_path(const std::string& dir);
 
 /// Throws InputError, naming `dir` and the holder's pid, when another
 /// process holds the lock of `dir`, OutputError when the lock file is not
-/// a regular file of its own (a FIFO, a hard link). Creates and writes
+/// a regular file of its own (a FIFO, a hard link). Probes by a shared
+/// lock, so that several processes may check at once. Creates and writes
 /// nothing: a run calls it before it checks its case, so that a second
 /// writer is refused at once, and takes the lock itself (FolderLock) only
 /// once the case is known to run.

@@ -271,10 +271,11 @@ int run_case(const Case& c, const RunOptions& o) {
   std::optional<FolderLock> lock;
   if (o.split_over_ranks && mpi_rank() > 0) return follow_run(c, o, r);
   try {
-    check_folder_unlocked(o.output_dir);  // a second writer is refused at once
     try {
+      check_folder_unlocked(o.output_dir);  // a second writer is refused at once
       prepare(c, o, r);
     } catch (const std::exception& e) {
+      // Under a domain split the others wait in the agreement on the set-up.
       if (o.split_over_ranks) agree_and_split(status_of(e), r);
       throw;
     }

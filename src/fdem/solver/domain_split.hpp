@@ -25,14 +25,15 @@
 ///    nodes of its parts' elements and of its ghost elements), from their
 ///    owners;
 ///  - the shared nodes, to every rank: the nodes that the nodal terms
-///    (contact, tractions, absorbing edges) and the observers read. Up to kDirectRanks ranks they travel point to point,
-///    in the halo messages, every rank being a peer of every other; beyond,
-///    in one Allgatherv (on 2 ranks of this machine, OpenMPI's Allgatherv
-///    took 5 us a step against 1 us for the point-to-point exchange: see
-///    docs/performance.md). Every rank runs those terms over the whole model, so
-///    contact couples across a cut, friction history and cut cracks need no
-///    care of their own, and every rank has the same contact history, the
-///    same energy entries and the same errors.
+///    (contact, tractions, absorbing edges) and the observers read. Up to
+///    kDirectRanks ranks they travel point to point, in the halo messages,
+///    every rank being a peer of every other; beyond, in one Allgatherv
+///    (on 2 ranks of this machine, OpenMPI's Allgatherv took 5 us a step
+///    against 1 us for the point-to-point exchange: docs/performance.md).
+///    Every rank runs those terms over the whole model, so contact couples
+///    across a cut, friction history and cut cracks need no care of their
+///    own, and every rank has the same contact history, the same energy
+///    entries and the same errors.
 /// Nodes a rank neither owns nor receives go stale there; the steps that
 /// read every node (field snapshots, checkpoints, the message of an
 /// instability) first gather them all (gather_every_node). A term or

@@ -7,7 +7,6 @@
 #include <immintrin.h>
 
 #include "fdem/core/error.hpp"
-#include "fdem/core/mpi_world.hpp"
 #include "fdem/core/parallel.hpp"
 #include "fdem/material/element_laws.hpp"
 #include "fdem/solver/corner_forces.hpp"
