@@ -15,6 +15,7 @@
 #include "fdem/model/validate.hpp"
 #include "fdem/probe/crack_monitor.hpp"
 #include "support/expect_input_error.hpp"
+#include "support/plate_case.hpp"
 #include "support/run_fdem.hpp"
 
 namespace fdem {
@@ -26,12 +27,7 @@ using test::expect_input_error;
 constexpr double kWidth = 10e-3, kHeight = 20e-3, kMesh = 0.5e-3;
 
 Case plate(const std::vector<CrackSpec>& cracks) {
-  Case c;
-  c.geometry.width = kWidth;
-  c.geometry.height = kHeight;
-  c.geometry.mesh_size = kMesh;
-  c.geometry.cracks = cracks;
-  return c;
+  return test::plate_case(kWidth, kHeight, kMesh, cracks);
 }
 
 /// A horizontal 6 mm crack through (5, 10) mm with faces of amplitude A

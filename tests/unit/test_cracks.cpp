@@ -15,6 +15,7 @@
 #include "fdem/core/error.hpp"
 #include "fdem/io/case.hpp"
 #include "fdem/model/mesh_builder.hpp"
+#include "support/plate_case.hpp"
 #include "support/structured_mesh.hpp"
 
 namespace fdem {
@@ -35,12 +36,7 @@ CrackSpec paper_crack(double a) {
 }
 
 Case plate_case(const std::vector<CrackSpec>& cracks, double mesh_size = 0.48e-3) {
-  Case c;
-  c.geometry.width = width;
-  c.geometry.height = height;
-  c.geometry.mesh_size = mesh_size;
-  c.geometry.cracks = cracks;
-  return c;
+  return test::plate_case(width, height, mesh_size, cracks);
 }
 
 double signed_area(const Mesh& m, std::size_t e) {
