@@ -2,7 +2,8 @@
 # The MPI checks of issue 18 (docs/cluster.md), one per ctest test:
 #   tests/mpi/mpi_checks.sh FDEM MPIRUN CHECK
 # CHECK is one of run_horizontal, run_inclined, resume_across_ranks,
-# sigterm_on_a_rank, error_on_one_rank, sweep, every_term_across_ranks. Each
+# sigterm_on_a_rank, error_on_one_rank, sweep, every_term_across_ranks,
+# contact_divided. Each
 # compares what mpirun -np 2 and -np 3 (--oversubscribe: more ranks than this
 # machine's cores; run_horizontal also 9, past kDirectRanks) write with
 # what fdem writes without mpirun, byte for byte but for timings and
@@ -11,10 +12,11 @@
 # in bands across y: on 2 ranks the cut lies between parts 3 and 4, near
 # y = 3.53 mm, the centroids there). The horizontal crack is moved to y = 3.6 mm,
 # by that cut (the elements of its lower face have their centroids at the cut);
-# the 30-degree crack (y from 2.75 to 5.25 mm) crosses it. The contact runs on
+# the 30-degree crack (y from 2.75 to 5.25 mm) crosses it. Its contact runs on
 # every rank, on the crack faces' nodes that every rank receives each step
 # (the shared nodes, solver/domain_split.hpp), so couples across the cut need
-# nothing else.
+# nothing else; contact_divided takes a case of more couples, which the
+# ranks divide (contact/couple_share.hpp).
 set -u
 FDEM=$(realpath "$1"); MPIRUN=$2; CHECK=$3
 HERE=$(cd "$(dirname "$0")" && pwd); ROOT=$(dirname "$(dirname "$HERE")")
@@ -146,6 +148,26 @@ sweep)
   "$FDEM" sweep "$SWEEP" -o "$WORK/whole" --threads 1 --set time.duration=1.5e-4 2>/dev/null ||
     fail "serial long sweep"
   same "$WORK/whole" "$WORK/killed"
+  ;;
+contact_divided)
+  # More couples than kCouplesDividedMin: each rank computes its run of the
+  # candidate list and receives the others' active couples; the joint
+  # history of a couple lives on its rank and is gathered for checkpoints.
+  CASE=$ROOT/tests/cases/many_couples.toml FINE=(--threads 1 --quiet)
+  serial one
+  ranks 2 two || fail "2 ranks: exit $?"
+  ranks 3 three || fail "3 ranks: exit $?"
+  same "$WORK/one" "$WORK/two"; same "$WORK/one" "$WORK/three"
+  grep -q '"contact_divided": true' "$WORK/three/summary.json" || fail "the couples were not divided"
+  # Stopped on 2 ranks (its checkpoint holds every rank's history), resumed on 3.
+  LONG=(--set time.duration=2e-5)
+  serial whole "${LONG[@]}"
+  interrupted 2 part first; status=$?
+  [ $status = 130 ] || fail "2 ranks, SIGTERM on rank 0: exit $status, not 130"
+  "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/part" --threads 1 --quiet 2>/dev/null ||
+    fail "resume on 3 ranks: exit $?"
+  same "$WORK/whole" "$WORK/part"
+  grep -q '"resumed_at_step": [0-9]' "$WORK/part/summary.json" || fail "not resumed"
   ;;
 *) fail "unknown check $CHECK" ;;
 esac

@@ -108,6 +108,11 @@ const std::vector<double>& Contact::node_force() const { return impl_->node_forc
 const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_contact; }
 double Contact::skin() const { return impl_->broad.skin(); }
 const FrictionHistory& Contact::history() const { return impl_->narrow->history(); }
+void Contact::divide_among_ranks(int rank, int ranks) {
+  impl_->narrow->divide_among_ranks(rank, ranks);
+}
+bool Contact::divided_among_ranks() const { return impl_->narrow->divided(); }
+void Contact::gather_history() { impl_->narrow->gather_history(impl_->broad.couples()); }
 
 // SPEC 1.5 and 1.7: the joint law bounds its points' stiffness in the
 // reference geometry (PenaltyCoulomb: A E_p / H with A = l_t / n_t, from the

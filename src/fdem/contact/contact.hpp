@@ -86,6 +86,19 @@ class Contact {
   /// The joint history, laid out for the current candidate list.
   const FrictionHistory& history() const;
 
+  /// Under a domain decomposition, this process is rank `rank` of `ranks`:
+  /// a candidate list of kCouplesDividedMin couples or more is then divided
+  /// among the ranks (couple_share.hpp), add_forces() computing this rank's
+  /// couples and receiving the others', with the same forces, energies and
+  /// node fields on every rank as on one process. Every rank must call
+  /// add_forces() at the same steps (it is collective).
+  void divide_among_ranks(int rank, int ranks);
+  /// Brings every couple's joint history to every rank: what save() writes
+  /// is then the whole history. Collective; a no-op unless divided.
+  void gather_history();
+  /// Whether the couples are divided among the ranks (from some pass on).
+  bool divided_among_ranks() const;
+
   /// Writes the state that later passes depend on: the candidate list, the
   /// displacements of its last rebuild and the joint history
   /// (checkpoints). Forces are recomputed every pass and are not saved.

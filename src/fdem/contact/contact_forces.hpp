@@ -2,6 +2,7 @@
 /// \file The contact model as a force term (SPEC 1.4-1.5, 1.7).
 #include "fdem/contact/contact.hpp"
 #include "fdem/solver/contact_fields.hpp"
+#include "fdem/solver/domain_split.hpp"
 #include "fdem/solver/force_term.hpp"
 
 namespace fdem {
@@ -36,6 +37,11 @@ class ContactForces final : public ForceTerm, public ContactFields {
     nodes.insert(nodes.end(), contact_.surface_nodes().begin(), contact_.surface_nodes().end());
   }
   double stable_dt(const NodalState& state) const override;
+  /// A long candidate list is divided among the ranks (Contact::divide_among_ranks).
+  void set_domain(const DomainSplit& split) override {
+    contact_.divide_among_ranks(split.rank, split.ranks);
+  }
+  void gather_state() override { contact_.gather_history(); }
   void save(BinaryWriter& out) const override { contact_.save(out); }
   void load(BinaryReader& in) override { contact_.load(in); }
 
@@ -46,6 +52,7 @@ class ContactForces final : public ForceTerm, public ContactFields {
   }
   std::size_t element_count() const override { return contact_.element_count(); }
   std::size_t capped_steps() const override { return capped_steps_; }
+  bool divided_among_ranks() const override { return contact_.divided_among_ranks(); }
 
  private:
   Contact contact_;

@@ -10,6 +10,7 @@
 
 #include "fdem/contact/broad_phase.hpp"
 #include "fdem/contact/contact_params.hpp"
+#include "fdem/contact/couple_share.hpp"
 #include "fdem/contact/discrete_elements.hpp"
 #include "fdem/contact/friction_history.hpp"
 #include "fdem/contact/joint_law.hpp"
@@ -33,17 +34,6 @@ constexpr long kCouplesParallelMin = 512;
 /// NarrowPhase::target_against.
 constexpr double kRoundoff = 1e-12;
 
-/// What one couple contributed in the last pass.
-struct CoupleForces {
-  double first[3][2];   ///< force on the nodes of `first` [N/m]
-  double second[3][2];  ///< force on the nodes of `second` [N/m]
-  double potential;     ///< [J/m]
-  double dissipated;    ///< [J/m]
-  uint32_t active;      ///< active points of the couple
-  uint32_t capped;      ///< of those, past their law's cap
-  uint8_t touched;      ///< bit k: node k of first took a force; bit 3 + k: of second
-};
-
 /// The narrow phase of one joint law, seen by the contact model.
 class NarrowBase {
  public:
@@ -60,6 +50,17 @@ class NarrowBase {
                          ThreadTeam& team) = 0;
   /// The joint history, laid out for the last remap().
   virtual const FrictionHistory& history() const = 0;
+  /// Under a domain decomposition, this process is rank `rank` of `ranks`:
+  /// from the first candidate list of kCouplesDividedMin couples on, each
+  /// run() computes this rank's couples only and exchanges the rest
+  /// (CoupleShare), with the same results. Call before the next run().
+  virtual void divide_among_ranks(int rank, int ranks) = 0;
+  /// Brings every couple's joint history to every rank (laid out for
+  /// `couples`, the current list): before a checkpoint. Collective; a no-op
+  /// unless the couples are divided.
+  virtual void gather_history(const std::vector<Couple>& couples) = 0;
+  /// Whether the couples are divided among the ranks (from some run() on).
+  virtual bool divided() const = 0;
   /// The largest stiffness of a point [N/m^2], for the contact limit of
   /// the time step (the joint law's max_point_stiffness).
   virtual double max_point_stiffness() const = 0;
@@ -76,8 +77,12 @@ class NarrowBase {
 /// nodes serially in couple order: every node receives the same additions
 /// in the same order whatever the thread count, and a couple without an
 /// active point adds nothing, so the result does not depend on which
-/// inactive couples the list holds either. Allocates nothing once its
-/// buffers have grown.
+/// inactive couples the list holds either. Under a domain decomposition a
+/// long list is divided among the ranks (divide_among_ranks): each rank
+/// fills the slots of its own couples, and the active slots of the others
+/// arrive before that sum (CoupleShare::exchange), which then runs on every
+/// rank over every couple, as on one. Allocates nothing once its buffers
+/// have grown.
 template <class JointLaw>
 class NarrowPhase final : public NarrowBase {
  public:
@@ -100,6 +105,13 @@ class NarrowPhase final : public NarrowBase {
   NarrowPass run(const std::vector<Couple>& couples, const double* u, const double* v, double dt,
                  double* node_force, uint8_t* in_contact, ThreadTeam& team) override;
   const FrictionHistory& history() const override { return history_; }
+  void divide_among_ranks(int rank, int ranks) override {
+    share_ = CoupleShare(rank, ranks, d_.size());
+  }
+  void gather_history(const std::vector<Couple>& couples) override {
+    share_.gather_history(couples, history_);
+  }
+  bool divided() const override { return share_.divided(); }
   double max_point_stiffness() const override {
     return law_.max_point_stiffness(d_, penalty_, points_per_edge_);
   }
@@ -139,6 +151,7 @@ class NarrowPhase final : public NarrowBase {
   FrictionHistory history_;
   std::vector<Box> current_;           ///< boxes at the current positions, no margin
   std::vector<CoupleForces> results_;  ///< one slot per couple
+  CoupleShare share_;                  ///< the couples of this rank; all of them on one
 };
 
 // Triangle-to-point contact of the points of target t against contactor k
@@ -298,15 +311,19 @@ NarrowPass NarrowPhase<JointLaw>::run(const std::vector<Couple>& couples, const 
                                       uint8_t* in_contact, ThreadTeam& team) {
   element_boxes(d_, reference_, u, 0.0, current_);
   const long m = long(couples.size());
-  if (m < kCouplesParallelMin || team.size() == 1) {
-    for (long c = 0; c < m; ++c) couple_forces(std::size_t(c), couples[c], u, v, dt);
+  const auto [first, last] = share_.own_couples(couples);
+  const long own = long(last - first);
+  if (own < kCouplesParallelMin || team.size() == 1) {
+    for (std::size_t c = first; c < last; ++c) couple_forces(c, couples[c], u, v, dt);
   } else {
     // Each couple writes only its own slot and its own history entries.
     team.run([&](long me, long threads) {
-      for (long c = me * m / threads; c < (me + 1) * m / threads; ++c)
+      for (long c = long(first) + me * own / threads; c < long(first) + (me + 1) * own / threads;
+           ++c)
         couple_forces(std::size_t(c), couples[c], u, v, dt);
     });
   }
+  share_.exchange(first, last, results_);  // the other ranks' couples, when divided
   for (int32_t n : d_.surface_nodes) {
     node_force[2 * n] = node_force[2 * n + 1] = 0.0;
     in_contact[n] = 0;

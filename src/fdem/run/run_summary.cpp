@@ -241,7 +241,9 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
                      {"halo_nodes", d.halo_nodes},
                      {"max_computed_over_mean_elements", double(computed) / mean},
                      {"max_received_bytes_per_step", 4 * sizeof(double) * received},
-                     {"max_peers", peers}};
+                     {"max_peers", peers},
+                     {"contact_divided",
+                      sim.contact() != nullptr && sim.contact()->divided_among_ranks()}};
   }
   const CheckpointLog& k = r.checkpoints;
   j["checkpoint"] = {{"file", "checkpoint.bin"},

@@ -19,6 +19,9 @@ class ContactFields {
   /// Contact passes of this process in which some point was past its joint
   /// law's cap (rough_joints.hpp); 0 for penalty_coulomb, which has none.
   virtual std::size_t capped_steps() const = 0;
+  /// Whether a domain decomposition divides the couples among its ranks
+  /// (contact/couple_share.hpp; from some step on); false on one rank.
+  virtual bool divided_among_ranks() const = 0;
 };
 
 }  // namespace fdem

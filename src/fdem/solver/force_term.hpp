@@ -17,6 +17,8 @@
 
 namespace fdem {
 
+struct DomainSplit;
+
 /// The step a term is called for.
 struct StepContext {
   std::size_t step = 0;      ///< n
@@ -65,6 +67,17 @@ class ForceTerm {
   /// `every` set when the term reads every node. By default every node: a
   /// term that lists nothing is still computed on the serial state.
   virtual void read_nodes(std::vector<int32_t>& /*nodes*/, bool& every) const { every = true; }
+  /// Under a domain decomposition (Simulation::enable_domain), this rank's
+  /// place in it, for a term that divides its own work among the ranks
+  /// (the contact's couples, contact/couple_share.hpp); such a term's
+  /// add_forces() is then collective. By default nothing: the term runs
+  /// whole on every rank, on the shared nodes.
+  virtual void set_domain(const DomainSplit& /*split*/) {}
+  /// Under a domain decomposition, brings what the term keeps on the ranks
+  /// that compute it (the contact's joint history) to every rank, so that
+  /// save() writes the whole state: before a checkpoint (Simulation::
+  /// gather_state). Collective. By default nothing.
+  virtual void gather_state() {}
 
   /// The largest stable time step this term allows on its own [s]
   /// (infinite when it sets no limit). Masses are in `state`.

@@ -200,11 +200,14 @@ void Simulation::enable_domain(int rank, int ranks) {
   domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
   bulk_->set_domain(&domain_);
   leapfrog_.set_domain(&domain_);
+  for (const auto& term : nodal_) term->set_domain(domain_);
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
 }
 
 void Simulation::gather_state() {
-  if (domain_.active()) gather_every_node(domain_, state_, halo_buffer_);
+  if (!domain_.active()) return;
+  gather_every_node(domain_, state_, halo_buffer_);
+  for (const auto& term : nodal_) term->gather_state();
 }
 
 // Under a domain split, only a node's owner has all its corner slots: each
