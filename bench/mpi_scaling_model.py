@@ -38,7 +38,7 @@ import sys
 ALPHA = 1.5e-6   # s, MPI latency of one message
 BETA = 12e9      # bytes/s
 T_E = 5.6e-9     # s per element-step, one thread
-DIRECT_RANKS = 8  # kDirectRanks (solver/domain_split.hpp)
+DIRECT_RANKS = 8  # kDirectRanks (core/mpi_world.hpp)
 
 
 def read_stats(path):

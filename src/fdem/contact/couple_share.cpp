@@ -77,14 +77,17 @@ void CoupleShare::exchange(std::size_t first, std::size_t last,
   const double mine = double(mine_.size() / kRecord);
   counts_.resize(std::size_t(ranks_));
   std::fill(lengths_.begin(), lengths_.end(), 1);
-  gather_from_ranks(std::span(&mine, 1), counts_, lengths_);
+  // Up to kDirectRanks ranks point to point: the collective costs several
+  // times more for such short messages (core/mpi_world.hpp).
+  const auto gather = ranks_ <= kDirectRanks ? &gather_from_peers : &gather_from_ranks;
+  gather(std::span(&mine, 1), counts_, lengths_);
   std::size_t total = 0;
   for (int r = 0; r < ranks_; ++r) {
     lengths_[std::size_t(r)] = int(counts_[std::size_t(r)]) * int(kRecord);
     total += std::size_t(lengths_[std::size_t(r)]);
   }
   all_.resize(total);
-  gather_from_ranks(mine_, all_, lengths_);
+  gather(mine_, all_, lengths_);
   for (std::size_t c = 0; c < results.size(); ++c)
     if (c < first || c >= last) results[c].touched = 0;
   const double* in = all_.data();

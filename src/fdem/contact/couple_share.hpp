@@ -14,8 +14,9 @@
 /// every rank receives each step), so every rank cuts the same ranges.
 ///
 /// Each step, after the ranks have computed their couples: the number of
-/// couples with an active point on each rank (one MPI_Allgatherv of one
-/// value per rank), then those couples' CoupleForces (another); the serial
+/// couples with an active point on each rank, then those couples'
+/// CoupleForces, each to every rank (two rounds: point to point up to
+/// kDirectRanks ranks, beyond by MPI_Allgatherv); the serial
 /// sum of the narrow phase then runs on every rank, over every couple. A
 /// couple with no active point adds nothing to that sum, so it need not
 /// travel. The joint history of a couple lives on its rank only; before a
@@ -42,9 +43,9 @@ struct CoupleForces {
 };
 
 /// Candidate lists shorter than this stay whole on every rank: dividing
-/// them costs two collectives a step, about what the couples' own work
-/// saves at this length (docs/performance.md, "MPI": 2 x 5 us for OpenMPI's
-/// Allgatherv on 2 ranks of this machine against ~50 ns a couple).
+/// them costs two rounds of messages a step, which the couples' own work
+/// must outweigh (docs/performance.md, "MPI": a couple takes about 65 ns
+/// on one thread of this machine, the two rounds 4-5 us on 2 ranks).
 constexpr std::size_t kCouplesDividedMin = 512;
 
 /// The first elements' ranges of `ranks` ranks for `couples` (ascending):

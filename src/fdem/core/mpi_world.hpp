@@ -75,6 +75,20 @@ void exchange_with_ranks(const std::vector<int>& peers,
 /// the eager limit raised to 64 kB (docs/performance.md, "MPI").
 constexpr std::size_t kMessageDoubles = 4096 / sizeof(double) - 8;
 
+/// The most ranks among which fdem's all-to-all exchanges of short
+/// messages go point to point (exchange_with_ranks, gather_from_peers)
+/// rather than by a collective: on 2 ranks of this machine OpenMPI's
+/// Allgatherv of a few kB took 5.2-5.9 us against 1.0-1.2 us point to point
+/// (docs/performance.md, "MPI"); with more ranks, the R - 1 messages of
+/// each rank cost more than the collective's log2 R rounds.
+constexpr int kDirectRanks = 8;
+
+/// gather_from_ranks by point to point, `mine` sent to every other rank
+/// (exchange_with_ranks): for short messages on at most kDirectRanks ranks.
+/// Collective.
+void gather_from_peers(std::span<const double> mine, std::span<double> all,
+                       const std::vector<int>& counts);
+
 /// Ends every rank at once with `status` (MPI_Abort), for a rank that cannot
 /// go on while others wait for it.
 [[noreturn]] void abort_all_ranks(int status);

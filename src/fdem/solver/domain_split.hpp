@@ -44,6 +44,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fdem/core/mpi_world.hpp"
 #include "fdem/solver/element_set.hpp"
 #include "fdem/solver/nodal_state.hpp"
 
@@ -55,9 +56,6 @@ struct SharedNodes {
   std::vector<int32_t> nodes;
   bool every = false;
 };
-
-/// The most ranks whose shared nodes travel in the halo messages.
-constexpr int kDirectRanks = 8;
 
 /// What one rank of a split computes and receives each step.
 struct RankLoad {
