@@ -6,16 +6,19 @@ bandwidth BETA = 12 GB/s; the figures of the Ohio State micro-benchmarks on
 such fabrics), from the loads that fdem's own split gives each rank:
 
     build/bench/domain_split_stats CASE [--set ...] -- 2 4 8 ... > STATS
-    /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US
+    /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS]
 
 STATS is the tool's table (per R: the busiest rank's computed elements over
 the mean, the bytes it receives per step, its peers, the shared nodes, the
 bytes of the step's reduction); REPLICATED_US is the work every rank repeats
 each step (the contact and the nodal terms, measured on one rank: the
-contact phases of summary.json per step). One step of the rank with the
-most work:
+contact phases of summary.json per step); DIVIDED_US is the part of the
+contact that the ranks divide (the narrow phase of a list of at least 512
+couples, contact/couple_share.hpp), RECORDS the couples with an active
+point a step, whose 144-byte records every rank receives (0 without).
+One step of the rank with the most work:
 
-    compute    = T_E * computed elements + REPLICATED_US
+    compute    = T_E * computed elements + REPLICATED_US + DIVIDED_US / R
     halo       = peers * ALPHA + halo bytes / BETA (point to point)
     shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
                  ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
@@ -24,8 +27,12 @@ most work:
                  and the observers' flag, one MPI_Allreduce)
     agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
                  16 steps)
+    couples    = with DIVIDED_US, two rounds (the counts, then the records):
+                 up to 8 ranks point to point, (R - 1) * ALPHA each; beyond,
+                 Allgatherv, ceil(log2 R) * ALPHA each; plus
+                 144 * RECORDS * (R - 1) / R / BETA
 
-and the serial step is T_E * E + REPLICATED_US. T_E = 5.6 ns is fdem's
+and the serial step is T_E * E + REPLICATED_US + DIVIDED_US. T_E = 5.6 ns is fdem's
 element-step at one thread on the paper plate (docs/performance.md, Status),
 for every rank size: a rank's smaller share fits its caches better, which
 the model does not credit. Weak scaling keeps the busiest rank's load of
@@ -52,7 +59,7 @@ def read_stats(path):
     return rows
 
 
-def step(row, r, replicated, per_rank=None):
+def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
     e = row["elements"]
     computed = row["computed"] * (per_rank if per_rank else e / r)
     rounds = math.ceil(math.log2(r))
@@ -62,27 +69,36 @@ def step(row, r, replicated, per_rank=None):
     shared = 0.0 if r <= DIRECT_RANKS else rounds * ALPHA + shared_bytes * (r - 1) / r / BETA
     reduction = rounds * (ALPHA + row["reduced"] / BETA)
     agreement = rounds * ALPHA / 16
-    return T_E * computed + replicated, halo + shared + reduction + agreement
+    couples = 0.0
+    if divided > 0:
+        per_round = (r - 1) * ALPHA if r <= DIRECT_RANKS else rounds * ALPHA
+        couples = 2 * per_round + 144 * records * (r - 1) / r / BETA
+    return (T_E * computed + replicated + divided / r,
+            halo + shared + reduction + agreement + couples)
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 5):
         sys.exit(__doc__)
     rows = read_stats(sys.argv[1])
     replicated = float(sys.argv[2]) * 1e-6
+    divided = float(sys.argv[3]) * 1e-6 if len(sys.argv) == 5 else 0.0
+    records = int(sys.argv[4]) if len(sys.argv) == 5 else 0
+    extra = dict(divided=divided, records=records)
     e = next(iter(rows.values()))["elements"]
-    serial = T_E * e + replicated
-    print(f"strong scaling, {e:,} elements, {replicated * 1e6:.1f} us replicated a step")
+    serial = T_E * e + replicated + divided
+    print(f"strong scaling, {e:,} elements, {replicated * 1e6:.1f} us replicated a step"
+          + (f", {divided * 1e6:.1f} us divided, {records} records" if divided else ""))
     print(f"{'R':>5} {'efficiency':>10} {'us/step':>9} {'compute':>8} {'exchange':>9}")
     for r, row in sorted(rows.items()):
-        c, x = step(row, r, replicated)
+        c, x = step(row, r, replicated, **extra)
         print(f"{r:5d} {serial / r / (c + x):10.1%} {1e6 * (c + x):9.1f} {1e6 * c:8.1f} {1e6 * x:9.1f}")
     if 32 in rows:
         per_rank = e / 32
-        one = T_E * per_rank + replicated
+        one = T_E * per_rank + replicated + divided / 32
         print(f"\nweak scaling, {per_rank:,.0f} elements per rank (the loads of R = 32)")
         for r in (32, 64, 128, 256):
-            c, x = step(rows[32], r, replicated, per_rank)
+            c, x = step(rows[32], r, replicated, per_rank, **extra)
             print(f"{r:5d} {one / (c + x):10.1%}")
         print("\nelements per rank below which the exchange exceeds the compute "
               "(the loads of R = 32 and 256 kept)")
@@ -91,8 +107,8 @@ def main():
                 continue
             per = 100.0
             while True:
-                c, x = step(rows[r], r, replicated, per)
-                if c - replicated >= x:
+                c, x = step(rows[r], r, replicated, per, **extra)
+                if c - replicated - divided / r >= x:
                     break
                 per *= 1.05
             print(f"  R = {r}: {per:,.0f}")

@@ -45,7 +45,7 @@ struct CoupleForces {
 /// Candidate lists shorter than this stay whole on every rank: dividing
 /// them costs two rounds of messages a step, which the couples' own work
 /// must outweigh (docs/performance.md, "MPI": a couple takes about 65 ns
-/// on one thread of this machine, the two rounds 4-5 us on 2 ranks).
+/// on one thread of this machine, the two rounds 3.7-4.2 us on 2 ranks).
 constexpr std::size_t kCouplesDividedMin = 512;
 
 /// The first elements' ranges of `ranks` ranks for `couples` (ascending):

@@ -31,9 +31,11 @@
 ///    (on 2 ranks of this machine, OpenMPI's Allgatherv took 5 us a step
 ///    against 1 us for the point-to-point exchange: docs/performance.md).
 ///    Every rank runs those terms over the whole model, so contact couples
-///    across a cut, friction history and cut cracks need no care of their
-///    own, and every rank has the same contact history, the same energy
-///    entries and the same errors.
+///    across a cut and cut cracks need no care of their own, and every rank
+///    has the same candidate list, the same energy entries and the same
+///    errors. A term may divide its own work among the ranks besides
+///    (ForceTerm::set_domain): the contact's couples of a long candidate
+///    list (contact/couple_share.hpp).
 /// Nodes a rank neither owns nor receives go stale there; the steps that
 /// read every node (field snapshots, checkpoints, the message of an
 /// instability) first gather them all (gather_every_node). A term or
