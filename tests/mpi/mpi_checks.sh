@@ -45,6 +45,17 @@ interrupted() { local r=$1 out=$2 which=$3
   wait $mp
 }
 LONG=(--set time.duration=4e-5)
+# A run on 2 ranks stopped by SIGTERM on its $1 rank (first or last), then
+# resumed on 3 ranks: the outputs of an uninterrupted serial run.
+stopped_then_resumed() { local which=$1
+  serial whole "${LONG[@]}"
+  interrupted 2 part "$which"; local status=$?
+  [ $status = 130 ] || fail "2 ranks, SIGTERM on the $which rank: exit $status, not 130"
+  "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/part" --threads 1 --quiet 2>/dev/null ||
+    fail "resume on 3 ranks: exit $?"
+  same "$WORK/whole" "$WORK/part"
+  grep -q '"resumed_at_step": [0-9]' "$WORK/part/summary.json" || fail "not resumed"
+}
 
 case $CHECK in
 run_horizontal|run_inclined)
@@ -88,13 +99,7 @@ every_term_across_ranks)
   done
   ;;
 resume_across_ranks)
-  serial whole "${LONG[@]}"
-  interrupted 2 part last; status=$?
-  [ $status = 130 ] || fail "2 ranks, SIGTERM on rank 1: exit $status, not 130"
-  "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/part" --threads 1 --quiet 2>/dev/null ||
-    fail "resume on 3 ranks: exit $?"
-  same "$WORK/whole" "$WORK/part"
-  grep -q '"resumed_at_step": [0-9]' "$WORK/part/summary.json" || fail "not resumed"
+  stopped_then_resumed last
   ;;
 sigterm_on_a_rank)
   interrupted 3 stop first; status=$?
@@ -161,13 +166,7 @@ contact_divided)
   grep -q '"contact_divided": true' "$WORK/three/summary.json" || fail "the couples were not divided"
   # Stopped on 2 ranks (its checkpoint holds every rank's history), resumed on 3.
   LONG=(--set time.duration=2e-5)
-  serial whole "${LONG[@]}"
-  interrupted 2 part first; status=$?
-  [ $status = 130 ] || fail "2 ranks, SIGTERM on rank 0: exit $status, not 130"
-  "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/part" --threads 1 --quiet 2>/dev/null ||
-    fail "resume on 3 ranks: exit $?"
-  same "$WORK/whole" "$WORK/part"
-  grep -q '"resumed_at_step": [0-9]' "$WORK/part/summary.json" || fail "not resumed"
+  stopped_then_resumed first
   ;;
 *) fail "unknown check $CHECK" ;;
 esac

@@ -323,7 +323,9 @@ TEST(JointLaws, CrackOverridesTheContactLaw) {
     const DiscreteElements d = find_discrete_elements(m, ContactSurfaces::cracks, names);
     for (std::size_t i = 0; i < d.size(); ++i)
       for (int e = 0; e < 3; ++e)
-        if (d.target_edges[i] & (1u << e)) EXPECT_EQ(d.edge_group[i][e], group);
+        if (d.target_edges[i] & (1u << e)) {
+          EXPECT_EQ(d.edge_group[i][e], group);
+        }
   }
   Case c = pressed(barton_bandis(), 2e6);
   CrackSpec crack;

@@ -41,8 +41,9 @@ TEST(CoupleShare, RanksTakeConsecutiveRunsOfNearlyEqualLength) {
       EXPECT_EQ(first, expected_first) << ranks << " ranks, rank " << r;
       expected_first = last;
       // ... never split the couples of one first element...
-      if (first > 0 && first < couples.size())
+      if (first > 0 && first < couples.size()) {
         EXPECT_NE(couples[first - 1].first, couples[first].first);
+      }
       // ... and hold about 1/R of them: off by at most the couples of one
       // first element (at most 6 here) at each end.
       const double share_of = double(couples.size()) / ranks;

@@ -99,7 +99,9 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
       EXPECT_LT(b, e);
       EXPECT_EQ(b % 8, 0u);
       EXPECT_TRUE(e % 8 == 0 || e == set.size());
-      if (i > 0) EXPECT_GT(b, d.ghost_bounds[2 * i - 1]);
+      if (i > 0) {
+        EXPECT_GT(b, d.ghost_bounds[2 * i - 1]);
+      }
       for (std::size_t k = b; k < e; ++k) {
         EXPECT_NE(d.part_owner[std::size_t(part[k])], r) << "element " << k;
         in_run[k] = 1;
@@ -125,7 +127,9 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
           if (const uint32_t n = node_of(set, k, a); d.node_owner[n] != r) ghosts.insert(n);
     }
     for (std::size_t k = 0; k < set.size(); ++k)
-      if (in_run[k]) EXPECT_TRUE(needed_groups.count(k / 8)) << "element " << k;
+      if (in_run[k]) {
+        EXPECT_TRUE(needed_groups.count(k / 8)) << "element " << k;
+      }
     EXPECT_EQ(d.loads, first.loads);
     EXPECT_EQ(d.loads[std::size_t(r)].computed_elements, computed);
     EXPECT_EQ(d.loads[std::size_t(r)].peers, int(d.peers.size()));
@@ -239,7 +243,9 @@ TEST(DomainSplit, SharedNodesLeaveTheHaloAndComeFromTheirOwners) {
         EXPECT_EQ(d.recv_nodes[i], d.shared_nodes[std::size_t(d.peers[i])]);
         EXPECT_EQ(d.send_nodes[i], d.shared_nodes[std::size_t(r)]);
       }
-      if (ranks > kDirectRanks) EXPECT_TRUE(d.peers.empty());
+      if (ranks > kDirectRanks) {
+        EXPECT_TRUE(d.peers.empty());
+      }
     }
   }
 }
