@@ -133,22 +133,6 @@ class NarrowPhase final : public NarrowBase {
     for (int32_t& p : points) p *= JointLaw::kStateSize;
     return points;
   }
-  /// current_ at u (no margin) for the elements of couples [first, last):
-  /// every discrete element's, or under a division those of this rank's
-  /// couples, which are all that its couple_forces() read.
-  void current_boxes(const std::vector<Couple>& couples, std::size_t first, std::size_t last,
-                     const double* u) {
-    if (!share_.divided()) return element_boxes(d_, reference_, u, 0.0, current_);
-    current_.resize(d_.size());
-    boxed_at_.resize(d_.size(), 0);
-    ++pass_;
-    for (std::size_t c = first; c < last; ++c)
-      for (const int32_t e : {couples[c].first, couples[c].second})
-        if (boxed_at_[std::size_t(e)] != pass_) {
-          boxed_at_[std::size_t(e)] = pass_;
-          current_[std::size_t(e)] = element_box(d_, std::size_t(e), reference_, u, 0.0);
-        }
-  }
   /// Both directions of couple c.
   void couple_forces(std::size_t c, const Couple& couple, const double* u, const double* v,
                      double dt);
@@ -166,8 +150,6 @@ class NarrowPhase final : public NarrowBase {
   std::vector<int32_t> points_;  ///< target points of each discrete element
   FrictionHistory history_;
   std::vector<Box> current_;           ///< boxes at the current positions, no margin
-  std::vector<uint64_t> boxed_at_;     ///< the pass that last set each element's current_ box
-  uint64_t pass_ = 0;                  ///< passes under a division, for boxed_at_
   std::vector<CoupleForces> results_;  ///< one slot per couple
   CoupleShare share_;                  ///< the couples of this rank; all of them on one
 };
@@ -327,9 +309,9 @@ template <class JointLaw>
 NarrowPass NarrowPhase<JointLaw>::run(const std::vector<Couple>& couples, const double* u,
                                       const double* v, double dt, double* node_force,
                                       uint8_t* in_contact, ThreadTeam& team) {
+  element_boxes(d_, reference_, u, 0.0, current_);
   const long m = long(couples.size());
   const auto [first, last] = share_.own_couples(couples);
-  current_boxes(couples, first, last, u);
   const long own = long(last - first);
   if (own < kCouplesParallelMin || team.size() == 1) {
     for (std::size_t c = first; c < last; ++c) couple_forces(c, couples[c], u, v, dt);
