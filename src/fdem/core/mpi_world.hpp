@@ -79,8 +79,9 @@ constexpr std::size_t kMessageDoubles = 4096 / sizeof(double) - 8;
 /// messages go point to point (exchange_with_ranks, gather_from_peers)
 /// rather than by a collective: on 2 ranks of this machine OpenMPI's
 /// Allgatherv of a few kB took 5.2-5.9 us against 1.0-1.2 us point to point
-/// (docs/performance.md, "MPI"); with more ranks, the R - 1 messages of
-/// each rank cost more than the collective's log2 R rounds.
+/// (docs/performance.md, "MPI"); with more ranks, each rank's R - 1
+/// messages would outweigh the collective's log2 R rounds (the model of
+/// bench/mpi_scaling_model.py).
 constexpr int kDirectRanks = 8;
 
 /// gather_from_ranks by point to point, `mine` sent to every other rank

@@ -91,18 +91,19 @@ class Simulation {
   /// process bit for bit. The shared nodes are those the nodal terms and
   /// the observers read (the prescribed dofs need none: every rank sets
   /// their velocities, and their u follows on every rank alike; their
-  /// forces come in the step's reduction); a nodal term may divide its
-  /// own work among the ranks too (ForceTerm::set_domain: the contact's
-  /// couples); the observers then run on
-  /// rank 0 alone (the others drop theirs). Call between steps, after
+  /// forces come in the step's reduction); a nodal term may divide its own
+  /// work among the ranks too (ForceTerm::set_domain: the contact's
+  /// couples); the observers then run on rank 0 alone (the others drop
+  /// theirs). Call between steps, after
   /// relax_prestress and add_observer, with the same case on every rank;
   /// collective: every rank calls it, then steps together.
   void enable_domain(int rank, int ranks);
   /// Under a domain decomposition, brings every node's u, v and v_prev from
   /// its owner to every rank (gather_every_node), and each nodal term's
   /// state from where it is computed (ForceTerm::gather_state), so that
-  /// the whole state is the serial one: before a checkpoint or anything else that reads
-  /// every node between steps. Collective; a no-op without.
+  /// the whole state is the serial one: before a checkpoint or anything
+  /// else that reads every node between steps. Collective; a no-op
+  /// without.
   void gather_state();
   /// The split; inactive (one rank) unless enable_domain was called.
   const DomainSplit& domain() const { return domain_; }
