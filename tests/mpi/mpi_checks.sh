@@ -164,6 +164,9 @@ contact_divided)
   ranks 3 three || fail "3 ranks: exit $?"
   same "$WORK/one" "$WORK/two"; same "$WORK/one" "$WORK/three"
   grep -q '"contact_divided": true' "$WORK/three/summary.json" || fail "the couples were not divided"
+  # 9 ranks: the records go by Allgatherv, past kDirectRanks.
+  ranks 9 nine || fail "9 ranks: exit $?"
+  same "$WORK/one" "$WORK/nine"
   # Stopped on 2 ranks (its checkpoint holds every rank's history), resumed on 3.
   LONG=(--set time.duration=2e-5)
   stopped_then_resumed first
