@@ -167,6 +167,11 @@ contact_divided)
   # 9 ranks: the records go by Allgatherv, past kDirectRanks.
   ranks 9 nine || fail "9 ranks: exit $?"
   same "$WORK/one" "$WORK/nine"
+  # 2 ranks of 2 threads: each rank's share, under 512 couples, runs on its
+  # first thread alongside the element pass (its messages from there).
+  "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/hybrid" --threads 2 --quiet 2>/dev/null ||
+    fail "2 x 2: exit $?"
+  same "$WORK/one" "$WORK/hybrid"
   # Stopped on 2 ranks (its checkpoint holds every rank's history), resumed on 3.
   LONG=(--set time.duration=2e-5)
   stopped_then_resumed first

@@ -103,7 +103,9 @@ const std::vector<int32_t>& Contact::surface_nodes() const { return impl_->discr
 std::size_t Contact::element_count() const { return impl_->discrete.size(); }
 int Contact::points_per_edge() const { return impl_->params.points_per_edge; }
 std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
-bool Contact::fits_one_thread() const { return long(couple_count()) < kCouplesParallelMin; }
+bool Contact::fits_one_thread() const {
+  return long(impl_->narrow->own_count(impl_->broad.couples())) < kCouplesParallelMin;
+}
 const std::vector<double>& Contact::node_force() const { return impl_->node_force; }
 const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_contact; }
 double Contact::skin() const { return impl_->broad.skin(); }

@@ -62,8 +62,9 @@ class Contact {
   int points_per_edge() const;
   /// Number of candidate couples in the current list.
   std::size_t couple_count() const;
-  /// Whether the next add_forces() would run on one thread anyway (a short
-  /// couple list), so it can run alongside other work.
+  /// Whether the next add_forces() would run on one thread anyway (few
+  /// couples for this rank to compute: a short list, or this rank's share
+  /// of a divided one), so it can run alongside other work.
   bool fits_one_thread() const;
   /// Contact force on each node from the last pass (2 per node) [N/m].
   const std::vector<double>& node_force() const;

@@ -72,6 +72,12 @@ class CoupleShare {
   std::pair<std::size_t, std::size_t> own_couples(const std::vector<Couple>& couples);
   /// Whether the couples are divided among the ranks.
   bool divided() const { return !bounds_.empty(); }
+  /// How many of `couples` this rank computes (all of them until divided).
+  std::size_t own_count(const std::vector<Couple>& couples) const {
+    if (!divided()) return couples.size();
+    const auto [first, last] = range_of(couples, rank_);
+    return last - first;
+  }
 
   /// Brings the CoupleForces of every other rank's couples with an active
   /// point into `results` (one slot per couple), and clears `touched` of

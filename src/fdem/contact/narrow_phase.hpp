@@ -61,6 +61,8 @@ class NarrowBase {
   virtual void gather_history(const std::vector<Couple>& couples) = 0;
   /// Whether the couples are divided among the ranks (from some run() on).
   virtual bool divided() const = 0;
+  /// How many of `couples` the next run() computes on this rank.
+  virtual std::size_t own_count(const std::vector<Couple>& couples) const = 0;
   /// The largest stiffness of a point [N/m^2], for the contact limit of
   /// the time step (the joint law's max_point_stiffness).
   virtual double max_point_stiffness() const = 0;
@@ -82,7 +84,7 @@ class NarrowBase {
 /// fills the slots of its own couples, and the active slots of the others
 /// arrive before that sum (CoupleShare::exchange), which then runs on every
 /// rank over every couple, as on one. Allocates nothing once its buffers
-/// have grown.
+/// have grown (but for the few small vectors of a division's exchanges).
 template <class JointLaw>
 class NarrowPhase final : public NarrowBase {
  public:
@@ -112,6 +114,9 @@ class NarrowPhase final : public NarrowBase {
     share_.gather_history(couples, history_);
   }
   bool divided() const override { return share_.divided(); }
+  std::size_t own_count(const std::vector<Couple>& couples) const override {
+    return share_.own_count(couples);
+  }
   double max_point_stiffness() const override {
     return law_.max_point_stiffness(d_, penalty_, points_per_edge_);
   }

@@ -176,7 +176,7 @@ void Simulation::step() {
 
   // 5-6. Energy, probes and output at t^n.
   account_energy(step);
-  if (every_node_watched) gather_state();
+  if (every_node_watched) gather_nodes();
   lap(clock, phases_.integration);
   const StateView view = this->view();
   for (StepObserver* o : observers_) o->observe(view);
@@ -206,8 +206,12 @@ void Simulation::enable_domain(int rank, int ranks) {
 
 void Simulation::gather_state() {
   if (!domain_.active()) return;
-  gather_every_node(domain_, state_, halo_buffer_);
+  gather_nodes();
   for (const auto& term : nodal_) term->gather_state();
+}
+
+void Simulation::gather_nodes() {
+  if (domain_.active()) gather_every_node(domain_, state_, halo_buffer_);
 }
 
 // Under a domain split, only a node's owner has all its corner slots: each
@@ -286,7 +290,7 @@ void Simulation::account_energy(const StepContext& step) {
 }
 
 void Simulation::report_instability(const char* what) {
-  gather_state();  // every rank meets the same instability: the state is the same
+  gather_nodes();  // every rank meets the same instability: the state is the same
   std::ostringstream msg;
   msg.precision(6);
   msg << "unstable at step " << step_ << " (t = " << time() << " s): ";

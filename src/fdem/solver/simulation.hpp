@@ -172,6 +172,11 @@ class Simulation {
 
  private:
   StepContext context() const;
+  /// Under a domain decomposition, every node's u, v and v_prev from its
+  /// owner to every rank (gather_every_node), the terms' state left where
+  /// it is: for the steps that read every node (field snapshots, the
+  /// message of an instability). Collective; a no-op without.
+  void gather_nodes();
   /// The owners' u^{n+1} and v^{n+1/2} of this rank's halo and of the
   /// shared nodes (exchange_after_kick); a no-op without domain
   /// decomposition. No halo goes back: each rank computes its ghost
