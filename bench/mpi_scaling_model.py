@@ -10,7 +10,8 @@ such fabrics), from the loads that fdem's own split gives each rank:
 
 STATS is the tool's table (per R: the busiest rank's computed elements over
 the mean, the bytes it receives per step, its peers, the shared nodes, the
-bytes of the step's reduction); REPLICATED_US is the work every rank repeats
+bytes of the step's values: the part sums, the prescribed forces, the
+observers' flag); REPLICATED_US is the work every rank repeats
 each step (the contact and the nodal terms, measured on one rank: the
 contact phases of summary.json per step); DIVIDED_US is the part of the
 contact that the ranks divide (the narrow phase of a list of at least 512
@@ -22,9 +23,12 @@ One step of the rank with the most work:
     halo       = peers * ALPHA + halo bytes / BETA (point to point)
     shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
                  ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
-    reduction  = ceil(log2 R) * (ALPHA + reduced bytes / BETA)
-                 (recursive doubling: the part sums, the prescribed forces
-                 and the observers' flag, one MPI_Allreduce)
+    values     = values bytes * (R - 1) / R / BETA: each entry from its
+                 owner to every rank, riding in the halo messages (up to
+                 8 ranks) or the shared nodes' Allgatherv (beyond), no
+                 latency of their own (solver/domain_split.hpp, RankValues;
+                 until they did, one MPI_Allreduce a step cost
+                 ceil(log2 R) * (ALPHA + values bytes / BETA))
     agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
                  16 steps)
     couples    = with DIVIDED_US, two rounds (the counts, then the records):
@@ -67,14 +71,14 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
     halo_bytes = row["received"] - (0 if r <= DIRECT_RANKS else shared_bytes * (r - 1) // r)
     halo = row["peers"] * ALPHA + halo_bytes / BETA
     shared = 0.0 if r <= DIRECT_RANKS else rounds * ALPHA + shared_bytes * (r - 1) / r / BETA
-    reduction = rounds * (ALPHA + row["reduced"] / BETA)
+    values = row["reduced"] * (r - 1) / r / BETA
     agreement = rounds * ALPHA / 16
     couples = 0.0
     if divided > 0:
         per_round = (r - 1) * ALPHA if r <= DIRECT_RANKS else rounds * ALPHA
         couples = 2 * per_round + 144 * records * (r - 1) / r / BETA
     return (T_E * computed + replicated + divided / r,
-            halo + shared + reduction + agreement + couples)
+            halo + shared + values + agreement + couples)
 
 
 def main():

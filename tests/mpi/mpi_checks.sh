@@ -131,10 +131,26 @@ error_on_one_rank)
   timeout 60 "$MPIRUN" -np 3 "$FDEM" run --resume "$WORK/busy" --threads 1 --quiet 2>"$WORK/busy2.err"
   status=$?; [ $status = 2 ] || fail "resuming a folder being written: exit $status, not 2: $(cat "$WORK/busy2.err")"
   kill -TERM $writer; wait $writer
-  # Instability (the same state on every rank): exit 3.
+  # Instability (the same state on every rank): exit 3. Runaway energy at
+  # step 100, then an inverted element at step 112 (with energy rows too
+  # rare to see the runaway first), which the ranks meet after the kick's
+  # exchange and one process before the kick: the same message and files.
   "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/unstable" "${FINE[@]}" --set time.dt=4e-8 \
     --set time.allow_unstable=true 2>"$WORK/unstable.err"
   status=$?; [ $status = 3 ] || fail "unstable: exit $status, not 3: $(cat "$WORK/unstable.err")"
+  INVERTED=(--set time.dt=4e-8 --set time.allow_unstable=true --set output.energy_every=1000
+            --set sensors.0.every=1)
+  "$FDEM" run "$CASE" -o "$WORK/inverted1" "${FINE[@]}" "${INVERTED[@]}" 2>"$WORK/inverted1.err"
+  for r in 2 3; do
+    ranks $r inverted$r "${INVERTED[@]}"
+    status=$?; [ $status = 3 ] || fail "inverted on $r ranks: exit $status, not 3"
+    grep -q "unstable at step 112 .*element 2514 is inverted" "$WORK/inverted$r.err" ||
+      fail "inverted on $r ranks: $(cat "$WORK/inverted$r.err")"
+    [ "$(grep -c 'unstable at' "$WORK/inverted$r.err")" = 1 ] || fail "not one message"
+    diff <(grep 'unstable at' "$WORK/inverted1.err") <(grep 'unstable at' "$WORK/inverted$r.err") ||
+      fail "inverted on $r ranks: another message than one process's"
+    same "$WORK/inverted1" "$WORK/inverted$r"
+  done
   ;;
 sweep)
   SWEEP=$ROOT/cases/examples/sweep_small.toml

@@ -171,8 +171,17 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
       if (q != r) others_shared += d.shared_nodes[std::size_t(q)].size();
     EXPECT_EQ(d.loads[std::size_t(r)].received_nodes,
               d.shared_in_halo ? count : count + others_shared);
-    for (std::size_t i = 0; i < d.peers.size(); ++i)  // no empty message
-      EXPECT_FALSE(d.send_nodes[i].empty() && d.recv_nodes[i].empty());
+    // Up to kDirectRanks every other rank is a peer (the step's RankValues
+    // ride in the halo messages); beyond, no empty message.
+    if (d.shared_in_halo) {
+      std::vector<int> others;
+      for (int q = 0; q < ranks; ++q)
+        if (q != r) others.push_back(q);
+      EXPECT_EQ(d.peers, others);
+    } else {
+      for (std::size_t i = 0; i < d.peers.size(); ++i)
+        EXPECT_FALSE(d.send_nodes[i].empty() && d.recv_nodes[i].empty());
+    }
     // The node blocks kicked: exactly those it owns, whole.
     std::set<long> blocks;
     for (int32_t n : d.owned_nodes[std::size_t(r)]) blocks.insert(n / kNodeBlock);
@@ -260,6 +269,44 @@ TEST(DomainSplit, AnyElementOrderKeepsEveryOwnedNodesElementsComputed) {
     check_split(set, ranks);
     EXPECT_GT(split_domain(set, 0, ranks, kNodeBlock).loads[0].computed_elements,
               split_domain(plate(false), 0, ranks, kNodeBlock).loads[0].computed_elements);
+  }
+}
+
+// The step's values ride in the exchange after the kick (RankValues): each
+// entry listed once, under its owner, ascending; beyond kDirectRanks each
+// rank's Allgatherv piece is its shared nodes' 4 doubles each, then its
+// entries. exchange_after_kick itself is checked end to end by the Mpi.*
+// tests (the part sums and prescribed forces reach energy.csv).
+TEST(DomainSplit, RankValuesListEachEntryUnderItsOwner) {
+  const ElementSet set = plate(false);
+  SharedNodes some;
+  for (int32_t n = 0; n < int32_t(set.nodes); n += 5) some.nodes.push_back(n);
+  for (int ranks : {2, 3, kDirectRanks + 1}) {
+    SCOPED_TRACE(ranks);
+    const DomainSplit d = split_domain(set, 1, ranks, kNodeBlock, some);
+    std::vector<int> owner;
+    for (int i = 0; i < 40; ++i) owner.push_back((7 * i) % ranks);
+    const RankValues v = rank_values(d, owner);
+    EXPECT_EQ(v.values, std::vector<double>(owner.size(), 0.0));
+    ASSERT_EQ(v.owned.size(), std::size_t(ranks));
+    std::vector<int> seen(owner.size(), 0);
+    for (int r = 0; r < ranks; ++r) {
+      const auto& entries = v.owned[std::size_t(r)];
+      EXPECT_TRUE(std::is_sorted(entries.begin(), entries.end()));
+      for (int32_t i : entries) {
+        EXPECT_EQ(owner[std::size_t(i)], r);
+        ++seen[std::size_t(i)];
+      }
+    }
+    EXPECT_EQ(seen, std::vector<int>(owner.size(), 1));
+    if (d.shared_in_halo) {
+      EXPECT_TRUE(v.gather_counts.empty());
+    } else {
+      ASSERT_EQ(v.gather_counts.size(), std::size_t(ranks));
+      for (int r = 0; r < ranks; ++r)
+        EXPECT_EQ(v.gather_counts[std::size_t(r)],
+                  int(4 * d.shared_nodes[std::size_t(r)].size() + v.owned[std::size_t(r)].size()));
+    }
   }
 }
 

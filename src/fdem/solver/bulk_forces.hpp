@@ -47,9 +47,10 @@ class BulkForceTerm : public ForceTerm {
   /// rank's share of a domain decomposition; null: every part).
   virtual void set_domain(const DomainSplit* domain) = 0;
   /// Under a domain split, after each pass: the pass's per-part sums as
-  /// this rank has them, for the caller to sum over the ranks in place (in
-  /// one reduction with its own values); take_rank_sums() then makes them
-  /// the pass's totals (energy, inverted()).
+  /// this rank has them (its own parts'), for the caller to fill in the
+  /// other ranks' parts from their owners (the exchange after the kick);
+  /// take_rank_sums() then makes them the pass's totals (energy,
+  /// inverted()).
   virtual std::span<double> rank_sums() = 0;
   virtual void take_rank_sums() = 0;
 };

@@ -146,14 +146,20 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   for (std::size_t r = 0; r < rank_count; ++r)
     for (std::size_t q = 0; q < rank_count; ++q)
       d.loads[r].peers += receives_from[r * rank_count + q] || receives_from[q * rank_count + r];
+  // Up to kDirectRanks every other rank is a peer: the step's RankValues
+  // travel in these messages, whatever the nodes.
+  for (std::size_t r = 0; r < rank_count; ++r)
+    if (d.shared_in_halo) d.loads[r].peers = ranks - 1;
   for (int q = 0; q < ranks; ++q) {
-    if (q != rank && d.shared_in_halo) {
+    if (q == rank) continue;
+    if (d.shared_in_halo) {
       const auto& mine = d.shared_nodes[std::size_t(rank)];
       const auto& theirs = d.shared_nodes[std::size_t(q)];
       send[std::size_t(q)].insert(send[std::size_t(q)].end(), mine.begin(), mine.end());
       recv[std::size_t(q)].insert(recv[std::size_t(q)].end(), theirs.begin(), theirs.end());
+    } else if (send[std::size_t(q)].empty() && recv[std::size_t(q)].empty()) {
+      continue;
     }
-    if (send[std::size_t(q)].empty() && recv[std::size_t(q)].empty()) continue;
     d.peers.push_back(q);
     d.send_nodes.push_back(std::move(send[std::size_t(q)]));
     d.recv_nodes.push_back(std::move(recv[std::size_t(q)]));
@@ -166,39 +172,75 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   return d;
 }
 
-void exchange_after_kick(const DomainSplit& split, NodalState& state,
+RankValues rank_values(const DomainSplit& split, const std::vector<int>& entry_owner) {
+  RankValues v;
+  v.values.assign(entry_owner.size(), 0.0);
+  v.owned.assign(std::size_t(split.ranks), {});
+  for (std::size_t i = 0; i < entry_owner.size(); ++i)
+    v.owned[std::size_t(entry_owner[i])].push_back(int32_t(i));
+  if (!split.shared_in_halo)
+    for (int r = 0; r < split.ranks; ++r)
+      v.gather_counts.push_back(split.shared_counts[std::size_t(r)] +
+                                int(v.owned[std::size_t(r)].size()));
+  return v;
+}
+
+void exchange_after_kick(const DomainSplit& split, NodalState& state, RankValues& values,
                          std::vector<double>& buffer) {
   const std::size_t peers = split.peers.size();
+  const std::vector<int32_t>& entries = values.owned[std::size_t(split.rank)];
+  const auto entries_of = [&](int r) -> const std::vector<int32_t>& {
+    return values.owned[std::size_t(r)];
+  };
+  const auto pack_values = [&](double* out) {
+    for (const int32_t i : entries) *out++ = values.values[std::size_t(i)];
+  };
+  const auto unpack_values = [&](int r, const double* in) {
+    for (const int32_t i : entries_of(r)) values.values[std::size_t(i)] = *in++;
+  };
+  // Up to kDirectRanks the entries go in the halo messages, beyond in the
+  // shared nodes' Allgatherv.
+  const std::size_t in_halo = split.shared_in_halo ? 1 : 0;
   std::size_t halo = 0, shared = 0;
   for (std::size_t i = 0; i < peers; ++i)
-    halo += 4 * (split.send_nodes[i].size() + split.recv_nodes[i].size());
-  for (const int c : split.shared_counts) shared += std::size_t(c);
+    halo += 4 * (split.send_nodes[i].size() + split.recv_nodes[i].size()) +
+            in_halo * (entries.size() + entries_of(split.peers[i]).size());
+  for (const int c : values.gather_counts) shared += std::size_t(c);
   static const std::vector<int32_t> kNone;
   const std::vector<int32_t>& mine =
       split.shared_in_halo ? kNone : split.shared_nodes[std::size_t(split.rank)];
-  buffer.resize(halo + shared + 4 * mine.size());
+  const std::size_t own_size = split.shared_in_halo ? 0 : 4 * mine.size() + entries.size();
+  buffer.resize(halo + shared + own_size);
   std::vector<std::span<const double>> sends(peers);
   std::vector<std::span<double>> recvs(peers);
   double* at = buffer.data();
   for (std::size_t i = 0; i < peers; ++i) {
     pack(split.send_nodes[i], state, at);
-    sends[i] = {at, 4 * split.send_nodes[i].size()};
+    if (in_halo) pack_values(at + 4 * split.send_nodes[i].size());
+    sends[i] = {at, 4 * split.send_nodes[i].size() + in_halo * entries.size()};
     at += sends[i].size();
-    recvs[i] = {at, 4 * split.recv_nodes[i].size()};
+    recvs[i] = {at, 4 * split.recv_nodes[i].size() + in_halo * entries_of(split.peers[i]).size()};
     at += recvs[i].size();
   }
   double* const all = at;
   double* const own = all + shared;
   pack(mine, state, own);
   exchange_with_ranks(split.peers, sends, recvs);
-  for (std::size_t i = 0; i < peers; ++i) unpack(split.recv_nodes[i], recvs[i].data(), state);
+  for (std::size_t i = 0; i < peers; ++i) {
+    unpack(split.recv_nodes[i], recvs[i].data(), state);
+    if (in_halo) unpack_values(split.peers[i], recvs[i].data() + 4 * split.recv_nodes[i].size());
+  }
   if (split.shared_in_halo) return;
-  gather_from_ranks({own, 4 * mine.size()}, {all, shared}, split.shared_counts);
+  pack_values(own + 4 * mine.size());
+  gather_from_ranks({own, own_size}, {all, shared}, values.gather_counts);
   const double* in = all;
   for (int r = 0; r < split.ranks; ++r) {
     const std::vector<int32_t>& theirs = split.shared_nodes[std::size_t(r)];
-    if (r != split.rank) unpack(theirs, in, state);
-    in += 4 * theirs.size();
+    if (r != split.rank) {
+      unpack(theirs, in, state);
+      unpack_values(r, in + 4 * theirs.size());
+    }
+    in += std::size_t(values.gather_counts[std::size_t(r)]);
   }
 }
 

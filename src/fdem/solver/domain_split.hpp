@@ -36,6 +36,11 @@
 ///    errors. A term may divide its own work among the ranks besides
 ///    (ForceTerm::set_domain): the contact's couples of a long candidate
 ///    list (contact/couple_share.hpp).
+/// The same messages carry the step's RankValues, each rank's entries to
+/// every rank (the sums of its element parts, the forces at the prescribed
+/// dofs it owns): each entry has one owner, so bringing the owners' values
+/// is exact, where an MPI_Allreduce would cost the step a collective of
+/// its own, log2 R rounds of latency (docs/performance.md, "MPI").
 /// Nodes a rank neither owns nor receives go stale there; the steps that
 /// read every node (field snapshots, checkpoints, the message of an
 /// instability) first gather them all (gather_every_node). A term or
@@ -83,7 +88,8 @@ struct DomainSplit {
   long node_block = 1;          ///< nodes per block
   /// The halo of this rank, point to point: for each peer (ascending rank),
   /// the nodes it sends there and those it receives from there, ascending;
-  /// with shared_in_halo, then its own shared nodes and the peer's.
+  /// with shared_in_halo, then its own shared nodes and the peer's, every
+  /// other rank being a peer (the step's RankValues ride in these messages).
   std::vector<int> peers;
   std::vector<std::vector<int32_t>> send_nodes, recv_nodes;
   /// The shared nodes by owner: shared_nodes[r], ascending, go from rank r
@@ -114,10 +120,27 @@ struct DomainSplit {
 DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
                          const SharedNodes& shared = {});
 
+/// Values of a step each entry of which one rank computes (the element
+/// parts' sums, the forces at the prescribed dofs of its nodes, rank 0's
+/// wish for every node): they ride in the exchange after the kick, from
+/// each entry's owner to every rank, so that the step needs no reduction
+/// of its own. Every rank holds the same layout.
+struct RankValues {
+  std::vector<double> values;               ///< every entry, this rank's own filled in
+  std::vector<std::vector<int32_t>> owned;  ///< each rank's entries, ascending
+  /// Beyond kDirectRanks: the doubles of each rank's Allgatherv piece, its
+  /// shared nodes' then its entries.
+  std::vector<int> gather_counts;
+};
+
+/// The layout of values whose entry i rank entry_owner[i] computes.
+RankValues rank_values(const DomainSplit& split, const std::vector<int>& entry_owner);
+
 /// The two exchanges after the kick (see the file comment): u_next and v
-/// of the halo and of the shared nodes from their owners into `state`.
-/// Collective. `buffer` is reused.
-void exchange_after_kick(const DomainSplit& split, NodalState& state,
+/// of the halo and of the shared nodes from their owners into `state`,
+/// and every rank's entries of `values` into every rank's. Collective.
+/// `buffer` is reused.
+void exchange_after_kick(const DomainSplit& split, NodalState& state, RankValues& values,
                          std::vector<double>& buffer);
 
 /// u, v and v_prev of every node from its owner into every rank's `state`

@@ -163,13 +163,14 @@ void Simulation::step() {
   // 1. The prescribed components of v^{n-1/2} were set by the last step.
   // 2. The force terms f^n.
   scheduler_.run(step, state_, phases_);
-  const bool every_node_watched = keep_prescribed_forces();
-  if (bulk_->inverted()) report_instability("inverted");
-  clock = Clock::now();
+  clock = Clock::now();  // the scheduler timed the terms; the rest is integration
+  keep_prescribed_forces();
+  if (!domain_.active() && bulk_->inverted()) report_instability("inverted");
 
-  // 3-4. Kick and drift, the halo, then boundary velocities.
+  // 3-4. Kick and drift, the halo (with the ranks' sums), then boundary
+  // velocities.
   leapfrog_.kick_and_drift(state_, bulk_->corners(), dt_, step.energy_step, exec_.team());
-  halo_forward();
+  const bool every_node_watched = halo_forward();
   clear_nodal_forces();
   prescribed_->apply(step.t + 0.5 * dt_, state_.v.data());
   for (int32_t d : prescribed_->dofs()) state_.u_next[d] = state_.u[d] + dt_ * state_.v[d];
@@ -199,6 +200,13 @@ void Simulation::enable_domain(int rank, int ranks) {
   shared.nodes.erase(std::unique(shared.nodes.begin(), shared.nodes.end()), shared.nodes.end());
   domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
   bulk_->set_domain(&domain_);
+  // The entries of the ranks' values: the bulk term's part sums (3 per
+  // part), the forces at the prescribed dofs, rank 0's wish for every node.
+  std::vector<int> owner;
+  for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
+  for (const int32_t d : prescribed_->dofs()) owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
+  owner.push_back(0);
+  rank_values_ = rank_values(domain_, owner);
   leapfrog_.set_domain(&domain_);
   for (const auto& term : nodal_) term->set_domain(domain_);
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
@@ -214,11 +222,10 @@ void Simulation::gather_nodes() {
   if (domain_.active()) gather_every_node(domain_, state_, halo_buffer_);
 }
 
-// Under a domain split, only a node's owner has all its corner slots: each
-// rank keeps its own nodes' forces and the ranks add them up (one non-zero
-// each), in one reduction with the element pass's part sums and rank 0's
-// wish for every node.
-bool Simulation::keep_prescribed_forces() {
+// Under a domain split, only a node's owner has all its corner slots: the
+// owner's force of each prescribed dof is the serial one, and it reaches
+// the other ranks with the part sums in the exchange after the kick.
+void Simulation::keep_prescribed_forces() {
   const std::vector<int32_t>& prescribed = prescribed_->dofs();
   const CornerForces corners = bulk_->corners();
   for (std::size_t k = 0; k < prescribed.size(); ++k) {
@@ -228,19 +235,25 @@ bool Simulation::keep_prescribed_forces() {
             ? 0.0
             : state_.f[d] + corner_force(*corners.set, corners.slots, d / 2)[d % 2];
   }
+}
+
+bool Simulation::halo_forward() {
   if (!domain_.active()) return false;
   bool wanted = false;
   for (const StepObserver* o : observers_) wanted |= o->wants_every_node(step_, dt_);
   const std::span<double> parts = bulk_->rank_sums();
-  rank_sums_.resize(parts.size() + prescribed_force_.size() + 1);
-  const auto forces = std::copy(parts.begin(), parts.end(), rank_sums_.begin());
+  std::vector<double>& values = rank_values_.values;
+  const auto forces = std::copy(parts.begin(), parts.end(), values.begin());
   std::copy(prescribed_force_.begin(), prescribed_force_.end(), forces);
-  rank_sums_.back() = wanted ? 1.0 : 0.0;
-  sum_over_ranks(rank_sums_);
-  std::copy(rank_sums_.begin(), forces, parts.begin());
+  values.back() = wanted ? 1.0 : 0.0;
+  exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
+  std::copy(values.begin(), forces, parts.begin());
   std::copy(forces, forces + std::ptrdiff_t(prescribed_force_.size()), prescribed_force_.begin());
   bulk_->take_rank_sums();
-  return rank_sums_.back() != 0;
+  // Every rank meets an inverted element here, at the same step, with
+  // u^n as the pass saw it (the kick wrote u^{n+1} aside).
+  if (bulk_->inverted()) report_instability("inverted");
+  return values.back() != 0;
 }
 
 // Only the dofs that the nodal terms load carry a nodal force, so they

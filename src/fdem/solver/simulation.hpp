@@ -63,7 +63,8 @@ class Simulation {
   ///   3. kick and drift: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping
   ///      centred), u^{n+1} = u^n + dt v^{n+1/2}, kept aside;
   ///   4. halo forward: under a domain decomposition (enable_domain), the
-  ///      owners' u^{n+1}, v^{n+1/2} of the halo and of the shared nodes
+  ///      owners' u^{n+1}, v^{n+1/2} of the halo and of the shared nodes,
+  ///      and the owners' part sums and prescribed forces of step 2
   ///      (exchange_after_kick; a no-op without); then the prescribed
   ///      components take v(t^{n+1/2}) (and their u^{n+1} follows);
   ///   5. the energy ledger at t^n;
@@ -72,7 +73,9 @@ class Simulation {
   ///   7. u^{n+1} becomes the displacement.
   /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
   /// displacement and synchronised velocity are known at the same time.
-  /// Throws InstabilityError on NaN, an inverted element or runaway energy.
+  /// Throws InstabilityError on NaN, an inverted element (after step 2;
+  /// under a domain decomposition after step 4, where every rank knows of
+  /// it, the message the same) or runaway energy.
   void step();
 
   /// Runs `total_steps()` steps.
@@ -91,7 +94,7 @@ class Simulation {
   /// process bit for bit. The shared nodes are those the nodal terms and
   /// the observers read (the prescribed dofs need none: every rank sets
   /// their velocities, and their u follows on every rank alike; their
-  /// forces come in the step's reduction); a nodal term may divide its own
+  /// forces come from their owners in the same exchange); a nodal term may divide its own
   /// work among the ranks too (ForceTerm::set_domain: the contact's
   /// couples); the observers then run on rank 0 alone (the others drop
   /// theirs). Call between steps, after
@@ -178,17 +181,18 @@ class Simulation {
   /// message of an instability). Collective; a no-op without.
   void gather_nodes();
   /// The owners' u^{n+1} and v^{n+1/2} of this rank's halo and of the
-  /// shared nodes (exchange_after_kick); a no-op without domain
+  /// shared nodes, and the ranks' values (exchange_after_kick): the element
+  /// pass's part sums (BulkForceTerm::rank_sums), the forces at the
+  /// prescribed dofs and whether rank 0's observers want every node this
+  /// step (the return); then an inverted element of any rank's parts
+  /// (InstabilityError, on every rank). A no-op without domain
   /// decomposition. No halo goes back: each rank computes its ghost
   /// elements itself, so its nodes' forces are whole.
-  void halo_forward() {
-    if (domain_.active()) exchange_after_kick(domain_, state_, halo_buffer_);
-  }
-  /// f^n at the prescribed dofs, kept before the kick for their reaction.
-  /// Under a domain decomposition, one reduction over the ranks sums them
-  /// with the element pass's part sums (BulkForceTerm::rank_sums) and
-  /// whether rank 0's observers want every node this step (the return).
-  bool keep_prescribed_forces();
+  bool halo_forward();
+  /// f^n at the prescribed dofs, kept before the kick for their reaction;
+  /// under a domain decomposition, those of this rank's nodes (0 at the
+  /// others' until halo_forward brings them).
+  void keep_prescribed_forces();
   /// The work of the supports and excitations over the step: the reaction
   /// R = m dv/dt + alpha m v_bar - f^n at each prescribed dof, times v_bar dt.
   double prescribed_work() const;
@@ -216,7 +220,7 @@ class Simulation {
   int energy_every_;
 
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
-  std::vector<double> rank_sums_;  ///< keep_prescribed_forces' reduction under a domain split
+  RankValues rank_values_;  ///< halo_forward's values under a domain split
   std::vector<int32_t> loaded_dofs_;      ///< the dofs the nodal terms add to, sorted
   bool every_dof_loaded_ = false;         ///< some nodal term loads every dof (gravity)
   EnergyLedger ledger_;
