@@ -45,6 +45,7 @@ struct Contact::Impl {
   std::unique_ptr<NarrowBase> narrow;
   std::vector<double> node_force;
   std::vector<uint8_t> in_contact;
+  std::vector<int32_t> loaded_nodes;  ///< where add_forces adds to f: the surface nodes this rank owns
 
   Impl(const Mesh& mesh, const ContactParams& p, NarrowFactory make_narrow)
       : params(p),
@@ -53,7 +54,8 @@ struct Contact::Impl {
         broad(discrete, reference.data(), skin_of(p, discrete)),
         narrow(make_narrow(discrete, reference.data(), p)),
         node_force(2 * mesh.node_count(), 0.0),
-        in_contact(mesh.node_count(), 0) {}
+        in_contact(mesh.node_count(), 0),
+        loaded_nodes(discrete.surface_nodes) {}
 };
 
 Contact::Contact(const Mesh& mesh, const ContactParams& params, NarrowFactory narrow)
@@ -76,7 +78,7 @@ ContactPass Contact::add_forces(const double* u, const double* v, double dt, dou
   const auto t1 = std::chrono::steady_clock::now();
   const NarrowPass n = s.narrow->run(s.broad.couples(), u, v, dt, s.node_force.data(),
                                      s.in_contact.data(), team);
-  for (int32_t node : s.discrete.surface_nodes) {
+  for (int32_t node : s.loaded_nodes) {
     f[2 * node] += s.node_force[2 * node];
     f[2 * node + 1] += s.node_force[2 * node + 1];
   }
@@ -110,7 +112,11 @@ const std::vector<double>& Contact::node_force() const { return impl_->node_forc
 const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_contact; }
 double Contact::skin() const { return impl_->broad.skin(); }
 const FrictionHistory& Contact::history() const { return impl_->narrow->history(); }
-void Contact::divide_among_ranks(int rank, int ranks) {
+void Contact::divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner) {
+  std::vector<int32_t>& own = impl_->loaded_nodes;
+  own.clear();
+  for (const int32_t n : impl_->discrete.surface_nodes)
+    if (node_owner[std::size_t(n)] == rank) own.push_back(n);
   impl_->narrow->divide_among_ranks(rank, ranks);
 }
 bool Contact::divided_among_ranks() const { return impl_->narrow->divided(); }

@@ -87,13 +87,15 @@ class Contact {
   /// The joint history, laid out for the current candidate list.
   const FrictionHistory& history() const;
 
-  /// Under a domain decomposition, this process is rank `rank` of `ranks`:
-  /// a candidate list of kCouplesDividedMin couples or more is then divided
-  /// among the ranks (couple_share.hpp), add_forces() computing this rank's
-  /// couples and receiving the others', with the same forces, energies and
-  /// node fields on every rank as on one process. Every rank must call
-  /// add_forces() at the same steps (it is collective).
-  void divide_among_ranks(int rank, int ranks);
+  /// Under a domain decomposition, this process is rank `rank` of `ranks`
+  /// and owns the nodes n with node_owner[n] == rank: add_forces() then
+  /// adds to f at its own nodes only (the others' f is their owners' to
+  /// kick), and a candidate list of kCouplesDividedMin couples or more is
+  /// divided among the ranks (couple_share.hpp), add_forces() computing
+  /// this rank's couples and receiving the others', with the same forces,
+  /// energies and node fields on every rank as on one process. Every rank
+  /// must call add_forces() at the same steps (it is collective).
+  void divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner);
   /// Brings every couple's joint history to every rank: what save() writes
   /// is then the whole history. Collective; a no-op unless divided.
   void gather_history();

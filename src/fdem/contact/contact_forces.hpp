@@ -37,9 +37,10 @@ class ContactForces final : public ForceTerm, public ContactFields {
     nodes.insert(nodes.end(), contact_.surface_nodes().begin(), contact_.surface_nodes().end());
   }
   double stable_dt(const NodalState& state) const override;
-  /// A long candidate list is divided among the ranks (Contact::divide_among_ranks).
+  /// The forces go to this rank's nodes only, and a long candidate list is
+  /// divided among the ranks (Contact::divide_among_ranks).
   void set_domain(const DomainSplit& split) override {
-    contact_.divide_among_ranks(split.rank, split.ranks);
+    contact_.divide_among_ranks(split.rank, split.ranks, split.node_owner);
   }
   void gather_state() override { contact_.gather_history(); }
   void save(BinaryWriter& out) const override { contact_.save(out); }

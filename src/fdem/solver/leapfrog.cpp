@@ -13,7 +13,7 @@ Leapfrog::Leapfrog(std::size_t nodes, double mass_damping, const std::vector<int
       avx512_(avx512),
       split_((long(nodes) + kNodeBlock - 1) / kNodeBlock),
       block_kinetic_(std::size_t(split_.units()), 0.0),
-      block_damping_(std::size_t(split_.units()), 0.0) {
+      block_damping_(mass_damping > 0 ? std::size_t(split_.units()) : 0, 0.0) {
   for (int32_t d : prescribed) prescribed_blocks_.push_back(d / 2 / kNodeBlock);
   prescribed_blocks_.erase(std::unique(prescribed_blocks_.begin(), prescribed_blocks_.end()),
                            prescribed_blocks_.end());
@@ -100,8 +100,7 @@ double Leapfrog::kinetic_energy(const NodalState& s) {
   return sum_blocks(block_kinetic_);
 }
 
-void Leapfrog::add_damping_loss(const NodalState& s, double dt, double& damping) {
-  if (!(alpha_ > 0)) return;
+void Leapfrog::block_damping_losses(const NodalState& s, double dt) {
   for (long b = 0; b < long(block_damping_.size()); ++b) {
     if (domain_ && !domain_->owns_block(b)) continue;
     double loss = 0;
@@ -111,7 +110,13 @@ void Leapfrog::add_damping_loss(const NodalState& s, double dt, double& damping)
     }
     block_damping_[std::size_t(b)] = loss;
   }
-  damping += sum_blocks(block_damping_);
+}
+
+void Leapfrog::add_damping_loss(double& damping) const {
+  if (block_damping_.empty()) return;
+  double sum = 0;
+  for (double block : block_damping_) sum += block;
+  damping += sum;
 }
 
 }  // namespace fdem

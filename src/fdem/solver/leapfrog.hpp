@@ -3,6 +3,7 @@
 /// threads share, with each block's kinetic energy on energy steps.
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "fdem/core/thread_team.hpp"
@@ -44,10 +45,17 @@ class Leapfrog {
   /// Collective under a domain split.
   double kinetic_energy(const NodalState& s);
 
-  /// Adds the mass-damping loss of the step, alpha m v_bar^2 dt, to
-  /// `damping`: summed by block, then the blocks in order, as
-  /// kinetic_energy(). Collective under a domain split when alpha > 0.
-  void add_damping_loss(const NodalState& s, double dt, double& damping);
+  /// The mass-damping loss of the step, alpha m v_bar^2 dt, of each block
+  /// this process kicks (under a domain split, this rank's), once the
+  /// boundary velocities are set: into block_damping(), whose other
+  /// blocks' entries the exchange after the kick brings from their owners
+  /// (Simulation). Nothing without mass damping.
+  void block_damping_losses(const NodalState& s, double dt);
+  /// The blocks' losses [J/m]: empty without mass damping.
+  std::span<double> block_damping() { return block_damping_; }
+  /// Adds the loss of the step to `damping`: the blocks in order, as
+  /// kinetic_energy().
+  void add_damping_loss(double& damping) const;
 
   /// From here on, the kick, the kinetic energy and the damping loss take
   /// only the blocks `domain` owns (this rank's share of a domain
@@ -72,7 +80,7 @@ class Leapfrog {
   /// threads' measured speeds.
   WorkSplit split_;
   std::vector<double> block_kinetic_;    ///< kinetic energy per block, on energy steps [J/m]
-  std::vector<double> block_damping_;    ///< mass-damping loss per block, each step [J/m]
+  std::vector<double> block_damping_;    ///< mass-damping loss per block, each step [J/m]; empty without
   std::vector<long> prescribed_blocks_;  ///< the blocks that hold prescribed dofs, sorted
   const DomainSplit* domain_ = nullptr;
 };

@@ -167,13 +167,15 @@ void Simulation::step() {
   keep_prescribed_forces();
   if (!domain_.active() && bulk_->inverted()) report_instability("inverted");
 
-  // 3-4. Kick and drift, the halo (with the ranks' sums), then boundary
-  // velocities.
+  // 3-4. Kick and drift, boundary velocities (every rank sets all of
+  // them: the owners send the same), the mass damping of the blocks, then
+  // the halo with the ranks' sums.
   leapfrog_.kick_and_drift(state_, bulk_->corners(), dt_, step.energy_step, exec_.team());
-  const bool every_node_watched = halo_forward();
-  clear_nodal_forces();
   prescribed_->apply(step.t + 0.5 * dt_, state_.v.data());
   for (int32_t d : prescribed_->dofs()) state_.u_next[d] = state_.u[d] + dt_ * state_.v[d];
+  leapfrog_.block_damping_losses(state_, dt_);
+  const bool every_node_watched = halo_forward();
+  clear_nodal_forces();
 
   // 5-6. Energy, probes and output at t^n.
   account_energy(step);
@@ -201,10 +203,13 @@ void Simulation::enable_domain(int rank, int ranks) {
   domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
   bulk_->set_domain(&domain_);
   // The entries of the ranks' values: the bulk term's part sums (3 per
-  // part), the forces at the prescribed dofs, rank 0's wish for every node.
+  // part), the forces at the prescribed dofs, the blocks' mass-damping
+  // losses (none without), rank 0's wish for every node.
   std::vector<int> owner;
   for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
   for (const int32_t d : prescribed_->dofs()) owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
+  for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
+    owner.push_back(domain_.node_owner[b * std::size_t(Leapfrog::kNodeBlock)]);
   owner.push_back(0);
   rank_values_ = rank_values(domain_, owner);
   leapfrog_.set_domain(&domain_);
@@ -241,14 +246,19 @@ bool Simulation::halo_forward() {
   if (!domain_.active()) return false;
   bool wanted = false;
   for (const StepObserver* o : observers_) wanted |= o->wants_every_node(step_, dt_);
-  const std::span<double> parts = bulk_->rank_sums();
+  // Each piece in and out of the values in the order of enable_domain.
+  const std::span<double> pieces[] = {bulk_->rank_sums(), prescribed_force_,
+                                      leapfrog_.block_damping()};
   std::vector<double>& values = rank_values_.values;
-  const auto forces = std::copy(parts.begin(), parts.end(), values.begin());
-  std::copy(prescribed_force_.begin(), prescribed_force_.end(), forces);
+  auto at = values.begin();
+  for (const std::span<double> piece : pieces) at = std::copy(piece.begin(), piece.end(), at);
   values.back() = wanted ? 1.0 : 0.0;
   exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
-  std::copy(values.begin(), forces, parts.begin());
-  std::copy(forces, forces + std::ptrdiff_t(prescribed_force_.size()), prescribed_force_.begin());
+  at = values.begin();
+  for (const std::span<double> piece : pieces) {
+    std::copy(at, at + std::ptrdiff_t(piece.size()), piece.begin());
+    at += std::ptrdiff_t(piece.size());
+  }
   bulk_->take_rank_sums();
   // Every rank meets an inverted element here, at the same step, with
   // u^n as the pass saw it (the kick wrote u^{n+1} aside).
@@ -294,7 +304,7 @@ double Simulation::prescribed_work() const {
 void Simulation::account_energy(const StepContext& step) {
   StepEnergy e;
   bulk_->add_energy(step, state_, e);
-  leapfrog_.add_damping_loss(state_, dt_, e.damping);
+  leapfrog_.add_damping_loss(e.damping);
   e.work = prescribed_work();
   for (const auto& term : nodal_) term->add_energy(step, state_, e);
   const double kinetic = step.energy_step ? leapfrog_.kinetic_energy(state_) : 0.0;

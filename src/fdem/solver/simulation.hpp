@@ -62,11 +62,12 @@ class Simulation {
   ///      gravity alongside the elements);
   ///   3. kick and drift: v^{n+1/2} = v^{n-1/2} + dt f^n / m (mass damping
   ///      centred), u^{n+1} = u^n + dt v^{n+1/2}, kept aside;
-  ///   4. halo forward: under a domain decomposition (enable_domain), the
-  ///      owners' u^{n+1}, v^{n+1/2} of the halo and of the shared nodes,
-  ///      and the owners' part sums and prescribed forces of step 2
-  ///      (exchange_after_kick; a no-op without); then the prescribed
-  ///      components take v(t^{n+1/2}) (and their u^{n+1} follows);
+  ///   4. the prescribed components take v(t^{n+1/2}) (and their u^{n+1}
+  ///      follows), the blocks' mass-damping losses; then halo forward:
+  ///      under a domain decomposition (enable_domain), the owners'
+  ///      u^{n+1}, v^{n+1/2} of the halo and of the shared nodes, and the
+  ///      owners' part sums, prescribed forces and damping losses
+  ///      (exchange_after_kick; a no-op without);
   ///   5. the energy ledger at t^n;
   ///   6. the observers at t^n (under a domain decomposition, every node
   ///      gathered first when one of them wants every node this step);
@@ -183,8 +184,9 @@ class Simulation {
   /// The owners' u^{n+1} and v^{n+1/2} of this rank's halo and of the
   /// shared nodes, and the ranks' values (exchange_after_kick): the element
   /// pass's part sums (BulkForceTerm::rank_sums), the forces at the
-  /// prescribed dofs and whether rank 0's observers want every node this
-  /// step (the return); then an inverted element of any rank's parts
+  /// prescribed dofs, the blocks' mass-damping losses
+  /// (Leapfrog::block_damping) and whether rank 0's observers want every
+  /// node this step (the return); then an inverted element of any rank's parts
   /// (InstabilityError, on every rank). A no-op without domain
   /// decomposition. No halo goes back: each rank computes its ghost
   /// elements itself, so its nodes' forces are whole.
