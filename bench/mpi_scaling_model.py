@@ -31,9 +31,10 @@ One step of the rank with the most work:
                  ceil(log2 R) * (ALPHA + values bytes / BETA))
     agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
                  16 steps)
-    couples    = with DIVIDED_US, two rounds (the counts, then the records):
-                 up to 8 ranks point to point, (R - 1) * ALPHA each; beyond,
-                 Allgatherv, ceil(log2 R) * ALPHA each; plus
+    couples    = with DIVIDED_US, the records: up to 8 ranks point to
+                 point in one round, the lengths read off the messages,
+                 (R - 1) * ALPHA; beyond, two rounds of Allgatherv (the
+                 counts, then the records), ceil(log2 R) * ALPHA each; plus
                  144 * RECORDS * (R - 1) / R / BETA
 
 and the serial step is T_E * E + REPLICATED_US + DIVIDED_US. T_E = 5.6 ns is fdem's
@@ -75,8 +76,8 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
     agreement = rounds * ALPHA / 16
     couples = 0.0
     if divided > 0:
-        per_round = (r - 1) * ALPHA if r <= DIRECT_RANKS else rounds * ALPHA
-        couples = 2 * per_round + 144 * records * (r - 1) / r / BETA
+        latency = (r - 1) * ALPHA if r <= DIRECT_RANKS else 2 * rounds * ALPHA
+        couples = latency + 144 * records * (r - 1) / r / BETA
     return (T_E * computed + replicated + divided / r,
             halo + shared + values + agreement + couples)
 

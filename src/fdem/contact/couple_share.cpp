@@ -1,6 +1,7 @@
 #include "fdem/contact/couple_share.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <span>
 
 #include "fdem/core/mpi_world.hpp"
@@ -65,6 +66,12 @@ std::pair<std::size_t, std::size_t> CoupleShare::own_couples(const std::vector<C
   if (ranks_ > 1 && !divided() && couples.size() >= kCouplesDividedMin)
     bounds_ = balanced_first_bounds(couples, ranks_, elements_);
   if (!divided()) return {0, couples.size()};
+  // The most each rank can send: a record for each of its couples.
+  room_.resize(std::size_t(ranks_));
+  for (int r = 0; r < ranks_; ++r) {
+    const auto [first, last] = range_of(couples, r);
+    room_[std::size_t(r)] = int((last - first) * kRecord);
+  }
   return range_of(couples, rank_);
 }
 
@@ -74,28 +81,34 @@ void CoupleShare::exchange(std::size_t first, std::size_t last,
   mine_.clear();
   for (std::size_t c = first; c < last; ++c)
     if (results[c].touched) pack(c, results[c], mine_);
-  const double mine = double(mine_.size() / kRecord);
-  counts_.resize(std::size_t(ranks_));
-  std::fill(lengths_.begin(), lengths_.end(), 1);
-  // Up to kDirectRanks ranks point to point: the collective costs several
-  // times more for such short messages (core/mpi_world.hpp).
-  const auto gather = ranks_ <= kDirectRanks ? &gather_from_peers : &gather_from_ranks;
-  gather(std::span(&mine, 1), counts_, lengths_);
-  std::size_t total = 0;
-  for (int r = 0; r < ranks_; ++r) {
-    lengths_[std::size_t(r)] = int(counts_[std::size_t(r)]) * int(kRecord);
-    total += std::size_t(lengths_[std::size_t(r)]);
+  // Each rank's records start at the sum of the pieces before its own.
+  const std::vector<int>* pieces = &lengths_;
+  if (ranks_ <= kDirectRanks) {
+    // Point to point in one round, the lengths read off the messages: the
+    // collective costs several times more for such short messages
+    // (core/mpi_world.hpp), and a round of counts first as much again.
+    all_.resize(std::size_t(std::accumulate(room_.begin(), room_.end(), 0)));
+    gather_probed_from_peers(mine_, all_, room_, lengths_);
+    pieces = &room_;
+  } else {
+    // By MPI_Allgatherv: the counts, then the records.
+    const double mine = double(mine_.size() / kRecord);
+    counts_.resize(std::size_t(ranks_));
+    std::fill(lengths_.begin(), lengths_.end(), 1);
+    gather_from_ranks(std::span(&mine, 1), counts_, lengths_);
+    for (int r = 0; r < ranks_; ++r)
+      lengths_[std::size_t(r)] = int(counts_[std::size_t(r)]) * int(kRecord);
+    all_.resize(std::size_t(std::accumulate(lengths_.begin(), lengths_.end(), 0)));
+    gather_from_ranks(mine_, all_, lengths_);
   }
-  all_.resize(total);
-  gather(mine_, all_, lengths_);
   for (std::size_t c = 0; c < results.size(); ++c)
     if (c < first || c >= last) results[c].touched = 0;
-  const double* in = all_.data();
+  const double* piece = all_.data();
   for (int r = 0; r < ranks_; ++r) {
-    const double* end = in + lengths_[std::size_t(r)];
+    const double* end = piece + lengths_[std::size_t(r)];
     if (r != rank_)
-      for (const double* record = in; record < end; record += kRecord) unpack(record, results);
-    in = end;
+      for (const double* record = piece; record < end; record += kRecord) unpack(record, results);
+    piece += (*pieces)[std::size_t(r)];
   }
 }
 

@@ -13,10 +13,11 @@
 /// list (the broad phase runs on every rank, on the crack faces' nodes that
 /// every rank receives each step), so every rank cuts the same ranges.
 ///
-/// Each step, after the ranks have computed their couples: the number of
-/// couples with an active point on each rank, then those couples'
-/// CoupleForces, each to every rank (two rounds: point to point up to
-/// kDirectRanks ranks, beyond by MPI_Allgatherv); the serial
+/// Each step, after the ranks have computed their couples: the
+/// CoupleForces of the couples with an active point, each to every rank
+/// (up to kDirectRanks ranks point to point in one round, the receivers
+/// reading the lengths off the messages, gather_probed_from_peers; beyond,
+/// two rounds of MPI_Allgatherv: the counts, then the records); the serial
 /// sum of the narrow phase then runs on every rank, over every couple. A
 /// couple with no active point adds nothing to that sum, so it need not
 /// travel. The joint history of a couple lives on its rank only; before a
@@ -43,9 +44,10 @@ struct CoupleForces {
 };
 
 /// Candidate lists shorter than this stay whole on every rank: dividing
-/// them costs two rounds of messages a step, which the couples' own work
-/// must outweigh (docs/performance.md, "MPI": a couple takes about 65 ns
-/// on one thread of this machine, the two rounds 3.7-4.2 us on 2 ranks).
+/// them costs a round of messages a step (two beyond kDirectRanks), which
+/// the couples' own work must outweigh (docs/performance.md, "MPI": a
+/// couple takes about 65 ns on one thread of this machine, the two rounds
+/// of the first division 3.7-4.2 us on 2 ranks).
 constexpr std::size_t kCouplesDividedMin = 512;
 
 /// The first elements' ranges of `ranks` ranks for `couples` (ascending):
@@ -102,6 +104,7 @@ class CoupleShare {
   std::vector<double> all_;       ///< every rank's, rank by rank
   std::vector<double> counts_;    ///< records of each rank
   std::vector<int> lengths_;      ///< doubles from each rank
+  std::vector<int> room_;         ///< the most doubles each rank sends: a record per couple
 };
 
 }  // namespace fdem

@@ -1,7 +1,10 @@
 #include "fdem/core/mpi_world.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+
+#include "fdem/core/error.hpp"
 
 #ifdef FDEM_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only
@@ -170,6 +173,55 @@ void gather_from_peers(std::span<const double> mine, std::span<double> all,
     recvs.push_back(piece);
   }
   exchange_with_ranks(peers, sends, recvs);
+}
+
+void gather_probed_from_peers(std::span<const double> mine, std::span<double> all,
+                              const std::vector<int>& room, std::vector<int>& counts) {
+  std::vector<std::size_t> offset(room.size() + 1, 0);
+  for (std::size_t r = 0; r < room.size(); ++r) offset[r + 1] = offset[r] + std::size_t(room[r]);
+  const auto self = std::size_t(g_rank);
+  if (mine.size() > std::size_t(room[self])) {
+    std::fprintf(stderr, "fdem: internal error: a piece of %zu doubles for a room of %d\n",
+                 mine.size(), room[self]);
+    abort_all_ranks(exit_internal);
+  }
+  std::copy(mine.begin(), mine.end(), all.begin() + std::ptrdiff_t(offset[self]));
+  counts[self] = int(mine.size());
+#ifdef FDEM_HAVE_MPI
+  if (!g_started) return;
+  constexpr int kProbedTag = 19;
+  // Each piece but the last is kMessageDoubles long; the last, shorter
+  // (empty when the length is a multiple), tells the receiver it is done.
+  std::vector<MPI_Request> requests;
+  for (int r = 0; r < g_ranks; ++r) {
+    if (r == g_rank) continue;
+    for (std::size_t at = 0;; at += kMessageDoubles) {
+      const std::size_t n = std::min(kMessageDoubles, mine.size() - at);
+      MPI_Isend(mine.data() + at, int(n), MPI_DOUBLE, r, kProbedTag, MPI_COMM_WORLD,
+                &requests.emplace_back());
+      if (n < kMessageDoubles) break;
+    }
+  }
+  for (int r = 0; r < g_ranks; ++r) {
+    if (r == g_rank) continue;
+    std::size_t at = 0;
+    for (int n = int(kMessageDoubles); n == int(kMessageDoubles);) {
+      MPI_Status status;
+      MPI_Probe(r, kProbedTag, MPI_COMM_WORLD, &status);
+      MPI_Get_count(&status, MPI_DOUBLE, &n);
+      if (at + std::size_t(n) > std::size_t(room[std::size_t(r)])) {
+        std::fprintf(stderr, "fdem: internal error: rank %d sent more than its room of %d\n", r,
+                     room[std::size_t(r)]);
+        abort_all_ranks(exit_internal);
+      }
+      MPI_Recv(all.data() + offset[std::size_t(r)] + at, n, MPI_DOUBLE, r, kProbedTag,
+               MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      at += std::size_t(n);
+    }
+    counts[std::size_t(r)] = int(at);
+  }
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+#endif
 }
 
 int mpi_rank() { return g_rank; }

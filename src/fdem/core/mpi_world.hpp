@@ -90,6 +90,17 @@ constexpr int kDirectRanks = 8;
 void gather_from_peers(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>& counts);
 
+/// gather_from_peers for pieces of lengths the receivers do not know, in
+/// one round: `mine` to every other rank, rank r's piece into `all` at the
+/// sum of the rooms before r (it holds at most room[r] doubles: a longer
+/// one is an internal error, which aborts every rank) and its length into
+/// counts[r]. The receivers learn the lengths from the messages
+/// themselves (MPI_Probe), in pieces of kMessageDoubles ended by a shorter
+/// one, where gather_from_peers needs a round of counts first. Collective;
+/// for at most kDirectRanks ranks.
+void gather_probed_from_peers(std::span<const double> mine, std::span<double> all,
+                              const std::vector<int>& room, std::vector<int>& counts);
+
 /// Ends every rank at once with `status` (MPI_Abort), for a rank that cannot
 /// go on while others wait for it.
 [[noreturn]] void abort_all_ranks(int status);
