@@ -67,6 +67,19 @@ run_horizontal|run_inclined)
   same "$WORK/one" "$WORK/two"; same "$WORK/one" "$WORK/three"
   grep -q '"ranks": 3' "$WORK/three/summary.json" || fail "no parallel.ranks in summary.json"
   grep -q '"parallel"' "$WORK/one/summary.json" && fail "a serial run wrote parallel"
+  # A skin of 1e-9 m rebuilds the candidate list every few steps, when a
+  # node of any rank's moves past it (each rank checks its own nodes, the
+  # ranks agree in the exchange after the kick): the same list builds
+  # (summary.json contact.list_builds, 417 serially) and outputs.
+  if [ "$CHECK" = run_inclined ]; then
+    SKIN=(--set contact.skin=1e-9 "${CRACK[@]}")
+    serial skin1 "${SKIN[@]}"
+    grep -q '"list_builds": [1-9][0-9][0-9]' "$WORK/skin1/summary.json" || fail "few list builds"
+    for r in 2 3; do
+      ranks $r skin$r "${SKIN[@]}" || fail "skin on $r ranks: exit $?"
+      same "$WORK/skin1" "$WORK/skin$r"
+    done
+  fi
   # Two ranks of two threads: the same again.
   "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/hybrid" --set geometry.mesh_size=0.25e-3 \
     "${CRACK[@]}" --threads 2 --quiet 2>/dev/null || fail "2 x 2"

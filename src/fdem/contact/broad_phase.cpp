@@ -186,15 +186,32 @@ BroadPhase::BroadPhase(const DiscreteElements& d, const double* reference, doubl
 // before the next rebuild is in the list. Both elements of a couple may
 // move towards each other, each by skin/2: together they close a gap of one
 // skin.
+namespace {
+
+/// Whether the surface node at position k has moved more than skin/2 from
+/// where it was at the last rebuild.
+bool moved_past(const DiscreteElements& d, const double* u, const std::vector<double>& at_rebuild,
+                std::size_t k, double limit) {
+  const int32_t n = d.surface_nodes[k];
+  const double dx = u[2 * n] - at_rebuild[2 * k], dy = u[2 * n + 1] - at_rebuild[2 * k + 1];
+  return dx * dx + dy * dy > limit;
+}
+
+}  // namespace
+
 bool BroadPhase::needs_rebuild(const double* u) const {
   if (!built_) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-  const std::size_t count = d_.surface_nodes.size();
-  for (std::size_t k = 0; k < count; ++k) {
-    const int32_t n = d_.surface_nodes[k];
-    const double dx = u[2 * n] - u_rebuild_[2 * k], dy = u[2 * n + 1] - u_rebuild_[2 * k + 1];
-    if (dx * dx + dy * dy > limit) return true;
-  }
+  for (std::size_t k = 0; k < d_.surface_nodes.size(); ++k)
+    if (moved_past(d_, u, u_rebuild_, k, limit)) return true;
+  return false;
+}
+
+bool BroadPhase::needs_rebuild(const double* u, const std::vector<int32_t>& surface) const {
+  if (!built_) return true;
+  const double limit = 0.25 * skin_ * skin_;
+  for (const int32_t k : surface)
+    if (moved_past(d_, u, u_rebuild_, std::size_t(k), limit)) return true;
   return false;
 }
 
@@ -225,12 +242,6 @@ void BroadPhase::load(BinaryReader& in) {
   in.get(boxes_);
   if (built_ && boxes_.size() != d_.size()) in.fail("its contact boxes do not fit this mesh");
   in.get(couples_);
-}
-
-bool BroadPhase::update(const double* u) {
-  if (!needs_rebuild(u)) return false;
-  rebuild(u);
-  return true;
 }
 
 }  // namespace fdem

@@ -113,10 +113,13 @@ class BroadPhase {
   /// has moved more than skin/2 since the last rebuild (u: displacements,
   /// 2 per node [m]).
   bool needs_rebuild(const double* u) const;
+  /// needs_rebuild() over some of the surface nodes only: those at
+  /// positions `surface` of d.surface_nodes. Over a partition of them, the
+  /// positions of every part, one of them is true exactly when
+  /// needs_rebuild() is (a node's own test, or-ed).
+  bool needs_rebuild(const double* u, const std::vector<int32_t>& surface) const;
   /// Rebuilds the candidate list at displacements u.
   void rebuild(const double* u);
-  /// Rebuilds when needs_rebuild(u); returns whether it did.
-  bool update(const double* u);
 
   /// The candidate couples, ascending.
   const std::vector<Couple>& couples() const { return couples_; }

@@ -1,6 +1,7 @@
 #include "fdem/contact/contact.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "fdem/contact/broad_phase.hpp"
 #include "fdem/contact/discrete_elements.hpp"
@@ -46,6 +47,8 @@ struct Contact::Impl {
   std::vector<double> node_force;
   std::vector<uint8_t> in_contact;
   std::vector<int32_t> loaded_nodes;  ///< where add_forces adds to f: the surface nodes this rank owns
+  std::vector<int32_t> own_surface;   ///< their positions in discrete.surface_nodes
+  std::optional<bool> rebuild_due;    ///< the ranks' agreement for the next pass, if any
 
   Impl(const Mesh& mesh, const ContactParams& p, NarrowFactory make_narrow)
       : params(p),
@@ -71,8 +74,12 @@ ContactPass Contact::add_forces(const double* u, const double* v, double dt, dou
   Impl& s = *impl_;
   ContactPass pass;
   const auto t0 = std::chrono::steady_clock::now();
-  pass.rebuilt = s.broad.update(u);
-  if (pass.rebuilt) s.narrow->remap(s.broad.couples());
+  pass.rebuilt = s.rebuild_due ? *s.rebuild_due : s.broad.needs_rebuild(u);
+  s.rebuild_due.reset();
+  if (pass.rebuilt) {
+    s.broad.rebuild(u);
+    s.narrow->remap(s.broad.couples());
+  }
   pass.detection_s = seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
@@ -105,6 +112,7 @@ const std::vector<int32_t>& Contact::surface_nodes() const { return impl_->discr
 std::size_t Contact::element_count() const { return impl_->discrete.size(); }
 int Contact::points_per_edge() const { return impl_->params.points_per_edge; }
 std::size_t Contact::couple_count() const { return impl_->broad.couples().size(); }
+std::size_t Contact::list_builds() const { return impl_->broad.rebuild_count(); }
 bool Contact::fits_one_thread() const {
   return long(impl_->narrow->own_count(impl_->broad.couples())) < kCouplesParallelMin;
 }
@@ -113,12 +121,20 @@ const std::vector<uint8_t>& Contact::node_in_contact() const { return impl_->in_
 double Contact::skin() const { return impl_->broad.skin(); }
 const FrictionHistory& Contact::history() const { return impl_->narrow->history(); }
 void Contact::divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner) {
-  std::vector<int32_t>& own = impl_->loaded_nodes;
-  own.clear();
-  for (const int32_t n : impl_->discrete.surface_nodes)
-    if (node_owner[std::size_t(n)] == rank) own.push_back(n);
-  impl_->narrow->divide_among_ranks(rank, ranks);
+  Impl& s = *impl_;
+  s.loaded_nodes.clear();
+  s.own_surface.clear();
+  for (std::size_t k = 0; k < s.discrete.surface_nodes.size(); ++k)
+    if (const int32_t n = s.discrete.surface_nodes[k]; node_owner[std::size_t(n)] == rank) {
+      s.loaded_nodes.push_back(n);
+      s.own_surface.push_back(int32_t(k));
+    }
+  s.narrow->divide_among_ranks(rank, ranks);
 }
+bool Contact::own_nodes_need_rebuild(const double* u_next) const {
+  return impl_->broad.needs_rebuild(u_next, impl_->own_surface);
+}
+void Contact::set_rebuild_due(bool due) { impl_->rebuild_due = due; }
 bool Contact::divided_among_ranks() const { return impl_->narrow->divided(); }
 void Contact::gather_history() { impl_->narrow->gather_history(impl_->broad.couples()); }
 

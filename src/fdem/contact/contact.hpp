@@ -62,6 +62,8 @@ class Contact {
   int points_per_edge() const;
   /// Number of candidate couples in the current list.
   std::size_t couple_count() const;
+  /// Builds of the candidate list so far (BroadPhase::rebuild_count).
+  std::size_t list_builds() const;
   /// Whether the next add_forces() would run on one thread anyway (few
   /// couples for this rank to compute: a short list, or this rank's share
   /// of a divided one), so it can run alongside other work.
@@ -96,6 +98,16 @@ class Contact {
   /// energies and node fields on every rank as on one process. Every rank
   /// must call add_forces() at the same steps (it is collective).
   void divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner);
+  /// Under a domain decomposition, after the kick of the step before:
+  /// whether a surface node this rank owns has moved past the skin at
+  /// `u_next` (u^{n+1}), for the ranks to agree on the rebuild of the next
+  /// pass without a message of their own (ContactForces' rank values).
+  bool own_nodes_need_rebuild(const double* u_next) const;
+  /// What the ranks agreed (some rank's own_nodes_need_rebuild): the next
+  /// add_forces() rebuilds exactly then, without checking every surface
+  /// node itself (the same decision: each node's test, or-ed). Without it
+  /// add_forces() checks them all.
+  void set_rebuild_due(bool due);
   /// Brings every couple's joint history to every rank: what save() writes
   /// is then the whole history. Collective; a no-op unless divided.
   void gather_history();

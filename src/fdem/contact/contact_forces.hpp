@@ -1,5 +1,7 @@
 #pragma once
 /// \file The contact model as a force term (SPEC 1.4-1.5, 1.7).
+#include <algorithm>
+
 #include "fdem/contact/contact.hpp"
 #include "fdem/solver/contact_fields.hpp"
 #include "fdem/solver/domain_split.hpp"
@@ -41,6 +43,17 @@ class ContactForces final : public ForceTerm, public ContactFields {
   /// divided among the ranks (Contact::divide_among_ranks).
   void set_domain(const DomainSplit& split) override {
     contact_.divide_among_ranks(split.rank, split.ranks, split.node_owner);
+    domain_active_ = true;
+  }
+  /// Under a domain split, one value: whether a surface node of this rank
+  /// moved past the skin, so that the ranks agree on the next rebuild in
+  /// the exchange after the kick, each checking its own nodes only.
+  std::size_t values_per_rank() const override { return domain_active_ ? 1 : 0; }
+  void put_rank_values(const NodalState& state, std::span<double> mine) override {
+    mine[0] = contact_.own_nodes_need_rebuild(state.u_next.data()) ? 1.0 : 0.0;
+  }
+  void take_rank_values(std::span<const double> all) override {
+    contact_.set_rebuild_due(std::any_of(all.begin(), all.end(), [](double x) { return x != 0; }));
   }
   void gather_state() override { contact_.gather_history(); }
   void save(BinaryWriter& out) const override { contact_.save(out); }
@@ -52,11 +65,14 @@ class ContactForces final : public ForceTerm, public ContactFields {
     return contact_.node_in_contact();
   }
   std::size_t element_count() const override { return contact_.element_count(); }
+  std::size_t list_builds() const override { return contact_.list_builds(); }
+  std::size_t couple_count() const override { return contact_.couple_count(); }
   std::size_t capped_steps() const override { return capped_steps_; }
   bool divided_among_ranks() const override { return contact_.divided_among_ranks(); }
 
  private:
   Contact contact_;
+  bool domain_active_ = false;  ///< under a domain split (set_domain)
   ContactPass pass_;
   std::size_t capped_steps_ = 0;
 };

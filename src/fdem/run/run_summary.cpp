@@ -156,6 +156,8 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
                  {"min_quality", r.mesh.min_quality}};
   }
   if (!r.sim) return j;
+  if (const ContactFields* contact = r.sim->contact())
+    j["contact"] = {{"list_builds", contact->list_builds()}, {"couples", contact->couple_count()}};
   const Simulation& sim = *r.sim;
   const std::size_t steps = sim.step_index();
   j["time"] = {{"dt", sim.dt()},

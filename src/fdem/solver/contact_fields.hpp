@@ -16,6 +16,10 @@ class ContactFields {
   virtual const std::vector<uint8_t>& node_in_contact() const = 0;
   /// Number of discrete elements.
   virtual std::size_t element_count() const = 0;
+  /// Builds of the candidate list so far, the first included (resumed runs
+  /// count on from their checkpoint), and the couples of the current one.
+  virtual std::size_t list_builds() const = 0;
+  virtual std::size_t couple_count() const = 0;
   /// Contact passes of this process in which some point was past its joint
   /// law's cap (rough_joints.hpp); 0 for penalty_coulomb, which has none.
   virtual std::size_t capped_steps() const = 0;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,17 @@ class ForceTerm {
   /// save() writes the whole state: before a checkpoint (Simulation::
   /// gather_state). Collective. By default nothing.
   virtual void gather_state() {}
+  /// Under a domain decomposition: the values of its own that the term has
+  /// each rank send to every other in the exchange after the kick (the
+  /// step's RankValues, domain_split.hpp), so that it needs no message of
+  /// its own; by default none. Asked once, after set_domain().
+  virtual std::size_t values_per_rank() const { return 0; }
+  /// After the kick and the boundary velocities, before the exchange
+  /// (u^{n+1} and v^{n+1/2} of this rank's nodes final): this rank's
+  /// values_per_rank() values into `mine`.
+  virtual void put_rank_values(const NodalState& /*state*/, std::span<double> /*mine*/) {}
+  /// After the exchange: every rank's values, rank by rank.
+  virtual void take_rank_values(std::span<const double> /*all*/) {}
 
   /// The largest stable time step this term allows on its own [s]
   /// (infinite when it sets no limit). Masses are in `state`.

@@ -202,18 +202,26 @@ void Simulation::enable_domain(int rank, int ranks) {
   shared.nodes.erase(std::unique(shared.nodes.begin(), shared.nodes.end()), shared.nodes.end());
   domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
   bulk_->set_domain(&domain_);
+  leapfrog_.set_domain(&domain_);
+  for (const auto& term : nodal_) term->set_domain(domain_);
   // The entries of the ranks' values: the bulk term's part sums (3 per
   // part), the forces at the prescribed dofs, the blocks' mass-damping
-  // losses (none without), rank 0's wish for every node.
+  // losses (none without), the nodal terms' own, rank 0's wish for every
+  // node.
   std::vector<int> owner;
   for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
   for (const int32_t d : prescribed_->dofs()) owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
   for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
     owner.push_back(domain_.node_owner[b * std::size_t(Leapfrog::kNodeBlock)]);
+  // Then each nodal term's values (ForceTerm::values_per_rank), rank by rank.
+  term_values_.clear();
+  for (const auto& term : nodal_) {
+    const std::size_t k = term->values_per_rank();
+    term_values_.push_back({owner.size(), k});
+    for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), k, r);
+  }
   owner.push_back(0);
   rank_values_ = rank_values(domain_, owner);
-  leapfrog_.set_domain(&domain_);
-  for (const auto& term : nodal_) term->set_domain(domain_);
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
 }
 
@@ -252,8 +260,16 @@ bool Simulation::halo_forward() {
   std::vector<double>& values = rank_values_.values;
   auto at = values.begin();
   for (const std::span<double> piece : pieces) at = std::copy(piece.begin(), piece.end(), at);
+  for (std::size_t i = 0; i < nodal_.size(); ++i) {
+    const auto [first, k] = term_values_[i];
+    nodal_[i]->put_rank_values(state_, std::span(values).subspan(first + k * std::size_t(domain_.rank), k));
+  }
   values.back() = wanted ? 1.0 : 0.0;
   exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
+  for (std::size_t i = 0; i < nodal_.size(); ++i) {
+    const auto [first, k] = term_values_[i];
+    nodal_[i]->take_rank_values(std::span<const double>(values).subspan(first, k * std::size_t(domain_.ranks)));
+  }
   at = values.begin();
   for (const std::span<double> piece : pieces) {
     std::copy(at, at + std::ptrdiff_t(piece.size()), piece.begin());

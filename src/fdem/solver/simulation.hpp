@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fdem/core/execution_context.hpp"
@@ -185,8 +186,9 @@ class Simulation {
   /// shared nodes, and the ranks' values (exchange_after_kick): the element
   /// pass's part sums (BulkForceTerm::rank_sums), the forces at the
   /// prescribed dofs, the blocks' mass-damping losses
-  /// (Leapfrog::block_damping) and whether rank 0's observers want every
-  /// node this step (the return); then an inverted element of any rank's parts
+  /// (Leapfrog::block_damping), the nodal terms' own values
+  /// (ForceTerm::put_rank_values, take_rank_values) and whether rank 0's
+  /// observers want every node this step (the return); then an inverted element of any rank's parts
   /// (InstabilityError, on every rank). A no-op without domain
   /// decomposition. No halo goes back: each rank computes its ghost
   /// elements itself, so its nodes' forces are whole.
@@ -223,6 +225,9 @@ class Simulation {
 
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
   RankValues rank_values_;  ///< halo_forward's values under a domain split
+  /// Where each nodal term's values start in rank_values_, and how many
+  /// each rank has.
+  std::vector<std::pair<std::size_t, std::size_t>> term_values_;
   std::vector<int32_t> loaded_dofs_;      ///< the dofs the nodal terms add to, sorted
   bool every_dof_loaded_ = false;         ///< some nodal term loads every dof (gravity)
   EnergyLedger ledger_;
