@@ -9,18 +9,7 @@ namespace fdem {
 void element_boxes(const DiscreteElements& d, const double* reference, const double* u,
                    double margin, std::vector<Box>& boxes) {
   boxes.resize(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const auto& n = d.nodes[i];
-    double x0 = reference[2 * n[0]] + u[2 * n[0]], y0 = reference[2 * n[0] + 1] + u[2 * n[0] + 1];
-    double x1 = x0, y1 = y0;
-    for (int k = 1; k < 3; ++k) {
-      const double x = reference[2 * n[k]] + u[2 * n[k]];
-      const double y = reference[2 * n[k] + 1] + u[2 * n[k] + 1];
-      x0 = std::min(x0, x), x1 = std::max(x1, x);
-      y0 = std::min(y0, y), y1 = std::max(y1, y);
-    }
-    boxes[i] = {x0 - margin, y0 - margin, x1 + margin, y1 + margin};
-  }
+  for (std::size_t i = 0; i < d.size(); ++i) boxes[i] = element_box(d, i, reference, u, margin);
 }
 
 std::vector<Couple> brute_force_couples(const std::vector<Box>& boxes,

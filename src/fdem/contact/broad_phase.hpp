@@ -2,6 +2,7 @@
 /// \file Contact detection (SPEC 1.4, paper section 2.3): an MRCK-style
 /// search in identical square cells, kept valid between rebuilds by a
 /// Verlet skin, and the O(N^2) reference search that the tests compare with.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -44,9 +45,23 @@ inline bool share_node(const std::array<int32_t, 3>& a, const std::array<int32_t
   return false;
 }
 
-/// Box of every discrete element at x = X + u, grown by `margin` [m] on each
-/// side, into `boxes` (resized to d.size()). `reference` holds X (2 per
-/// node, interleaved) [m], `u` the displacements (same layout) [m].
+/// Box of discrete element i at x = X + u, grown by `margin` [m] on each
+/// side. `reference` holds X (2 per node, interleaved) [m], `u` the
+/// displacements (same layout) [m].
+inline Box element_box(const DiscreteElements& d, std::size_t i, const double* reference,
+                       const double* u, double margin) {
+  const auto& n = d.nodes[i];
+  double x0 = reference[2 * n[0]] + u[2 * n[0]], y0 = reference[2 * n[0] + 1] + u[2 * n[0] + 1];
+  double x1 = x0, y1 = y0;
+  for (int k = 1; k < 3; ++k) {
+    const double x = reference[2 * n[k]] + u[2 * n[k]];
+    const double y = reference[2 * n[k] + 1] + u[2 * n[k] + 1];
+    x0 = std::min(x0, x), x1 = std::max(x1, x);
+    y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  return {x0 - margin, y0 - margin, x1 + margin, y1 + margin};
+}
+/// element_box() of every discrete element into `boxes` (resized to d.size()).
 void element_boxes(const DiscreteElements& d, const double* reference, const double* u,
                    double margin, std::vector<Box>& boxes);
 

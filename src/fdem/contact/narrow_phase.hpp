@@ -2,6 +2,7 @@
 /// \file Contact interaction (SPEC 1.5, paper section 2.4): triangle-to-point
 /// contact of every candidate couple in both directions, the force of each
 /// active point given by a joint law (joint_law.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -103,6 +104,7 @@ class NarrowPhase final : public NarrowBase {
   void remap(const std::vector<Couple>& couples) override {
     history_.remap(couples);
     results_.resize(couples.size());
+    boxed_.clear();
   }
   NarrowPass run(const std::vector<Couple>& couples, const double* u, const double* v, double dt,
                  double* node_force, uint8_t* in_contact, ThreadTeam& team) override;
@@ -126,6 +128,7 @@ class NarrowPhase final : public NarrowBase {
     if (history_.couple_count() != couples.size())
       in.fail("its joint history does not fit its candidate list");
     results_.resize(couples.size());
+    boxed_.clear();
   }
 
  private:
@@ -137,6 +140,22 @@ class NarrowPhase final : public NarrowBase {
   static std::vector<int32_t> state_counts(std::vector<int32_t> points) {
     for (int32_t& p : points) p *= JointLaw::kStateSize;
     return points;
+  }
+  /// current_ at u (no margin) of the elements that couple_forces() reads:
+  /// every discrete element, or under a division the elements of this
+  /// rank's couples [first, last) (listed once per candidate list).
+  void current_boxes(const std::vector<Couple>& couples, std::size_t first, std::size_t last,
+                     const double* u) {
+    if (!share_.divided()) return element_boxes(d_, reference_, u, 0.0, current_);
+    current_.resize(d_.size());
+    if (boxed_.empty()) {
+      for (std::size_t c = first; c < last; ++c)
+        boxed_.insert(boxed_.end(), {couples[c].first, couples[c].second});
+      std::sort(boxed_.begin(), boxed_.end());
+      boxed_.erase(std::unique(boxed_.begin(), boxed_.end()), boxed_.end());
+    }
+    for (const int32_t e : boxed_)
+      current_[std::size_t(e)] = element_box(d_, std::size_t(e), reference_, u, 0.0);
   }
   /// Both directions of couple c.
   void couple_forces(std::size_t c, const Couple& couple, const double* u, const double* v,
@@ -155,6 +174,9 @@ class NarrowPhase final : public NarrowBase {
   std::vector<int32_t> points_;  ///< target points of each discrete element
   FrictionHistory history_;
   std::vector<Box> current_;           ///< boxes at the current positions, no margin
+  /// Under a division, the elements whose current_ box this rank's couples
+  /// read, ascending; empty until the first pass of a candidate list.
+  std::vector<int32_t> boxed_;
   std::vector<CoupleForces> results_;  ///< one slot per couple
   CoupleShare share_;                  ///< the couples of this rank; all of them on one
 };
@@ -314,9 +336,9 @@ template <class JointLaw>
 NarrowPass NarrowPhase<JointLaw>::run(const std::vector<Couple>& couples, const double* u,
                                       const double* v, double dt, double* node_force,
                                       uint8_t* in_contact, ThreadTeam& team) {
-  element_boxes(d_, reference_, u, 0.0, current_);
   const long m = long(couples.size());
   const auto [first, last] = share_.own_couples(couples);
+  current_boxes(couples, first, last, u);
   const long own = long(last - first);
   if (own < kCouplesParallelMin || team.size() == 1) {
     for (std::size_t c = first; c < last; ++c) couple_forces(c, couples[c], u, v, dt);
