@@ -5,8 +5,11 @@
 // probes, so that the shared nodes are a run's.
 //   build/bench/domain_split_stats CASE [--set key=value ...] -- R1 R2 ...
 // Prints one row per R: elements, parts, the largest rank's owned and
-// computed elements over the mean, its received bytes per step, its peers,
-// the shared nodes, halo_nodes and the bytes of the step's one reduction.
+// computed elements over the mean, its received bytes per step (nodes and
+// the other ranks' values), its peers, the shared nodes, halo_nodes and the
+// bytes of the step's values (RankValues: the part sums, the prescribed
+// forces, the mass damping's blocks, the terms' own, one flag), which ride
+// in the exchange after the kick.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,7 +41,6 @@ int main(int argc, char** argv) {
     const fdem::Case c = fdem::read_case(argv[1], overrides, &resolved);
     fdem::ExecutionContext exec(1);
     fdem::SimulationParts parts = fdem::build_simulation_parts(c, fdem::build_mesh(c));
-    const std::size_t prescribed = parts.prescribed->dofs().size();
     fdem::Simulation sim(std::move(parts), exec);
     const std::string scratch =
         (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
@@ -46,24 +48,24 @@ int main(int argc, char** argv) {
     const std::size_t elements = sim.mesh().element_count();
     std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %11s %10s\n", "R", "elements", "parts",
                 "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "halo_nodes",
-                "reduced_B");
+                "values_B");
     for (const int r : ranks) {
       sim.enable_domain(0, r);
       const fdem::DomainSplit& d = sim.domain();
       std::size_t computed = 0, received = 0, shared = 0;
       int peers = 0;
-      for (const fdem::RankLoad& load : d.loads) {
+      for (int q = 0; q < r; ++q) {
+        const fdem::RankLoad& load = d.loads[std::size_t(q)];
         computed = std::max(computed, load.computed_elements);
-        received = std::max(received, load.received_nodes);
+        received = std::max(received, fdem::received_bytes_per_step(d, sim.rank_values(), q));
         peers = std::max(peers, load.peers);
       }
       for (const auto& nodes : d.shared_nodes) shared += nodes.size();
       const double mean = double(elements) / r;
-      // The step's reduction: 3 sums per part, the prescribed forces, one flag.
-      const std::size_t reduced = 8 * (3 * d.part_owner.size() + prescribed + 1);
+      const std::size_t values = sizeof(double) * sim.rank_values().values.size();
       std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %11zu %10zu\n", r, elements,
                   d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
-                  32 * received, peers, shared, d.halo_nodes, reduced);
+                  received, peers, shared, d.halo_nodes, values);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "domain_split_stats: %s\n", e.what());

@@ -9,9 +9,7 @@ such fabrics), from the loads that fdem's own split gives each rank:
     /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS]
 
 STATS is the tool's table (per R: the busiest rank's computed elements over
-the mean, the bytes it receives per step, its peers, the shared nodes, the
-bytes of the step's values: the part sums, the prescribed forces, the
-observers' flag); REPLICATED_US is the work every rank repeats
+the mean, the bytes it receives per step, its peers, the shared nodes); REPLICATED_US is the work every rank repeats
 each step (the contact and the nodal terms, measured on one rank: the
 contact phases of summary.json per step); DIVIDED_US is the part of the
 contact that the ranks divide (the narrow phase of a list of at least 512
@@ -23,12 +21,13 @@ One step of the rank with the most work:
     halo       = peers * ALPHA + halo bytes / BETA (point to point)
     shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
                  ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
-    values     = values bytes * (R - 1) / R / BETA: each entry from its
-                 owner to every rank, riding in the halo messages (up to
-                 8 ranks) or the shared nodes' Allgatherv (beyond), no
-                 latency of their own (solver/domain_split.hpp, RankValues;
-                 until they did, one MPI_Allreduce a step cost
-                 ceil(log2 R) * (ALPHA + values bytes / BETA))
+                 (the received bytes less the shared nodes' are the halo's)
+    values     = the part sums, prescribed forces and the like, each from
+                 its owner to every rank, in the same messages (their bytes
+                 are in the received bytes: solver/domain_split.hpp,
+                 RankValues), no latency of their own; until they rode
+                 there, one MPI_Allreduce a step cost ceil(log2 R) *
+                 (ALPHA + values bytes / BETA), 11.6 us at 32 ranks
     agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
                  16 steps)
     couples    = with DIVIDED_US, the records: up to 8 ranks point to
@@ -60,7 +59,7 @@ def read_stats(path):
         if len(f) == 10 and f[0].isdigit():
             r = int(f[0])
             rows[r] = dict(elements=int(f[1]), computed=float(f[4]), received=int(f[5]),
-                           peers=int(f[6]), shared=int(f[7]), reduced=int(f[9]))
+                           peers=int(f[6]), shared=int(f[7]), values=int(f[9]))
     return rows
 
 
@@ -72,14 +71,13 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
     halo_bytes = row["received"] - (0 if r <= DIRECT_RANKS else shared_bytes * (r - 1) // r)
     halo = row["peers"] * ALPHA + halo_bytes / BETA
     shared = 0.0 if r <= DIRECT_RANKS else rounds * ALPHA + shared_bytes * (r - 1) / r / BETA
-    values = row["reduced"] * (r - 1) / r / BETA
     agreement = rounds * ALPHA / 16
     couples = 0.0
     if divided > 0:
         latency = (r - 1) * ALPHA if r <= DIRECT_RANKS else 2 * rounds * ALPHA
         couples = latency + 144 * records * (r - 1) / r / BETA
     return (T_E * computed + replicated + divided / r,
-            halo + shared + values + agreement + couples)
+            halo + shared + agreement + couples)
 
 
 def main():

@@ -232,9 +232,10 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
     const DomainSplit& d = sim.domain();
     std::size_t computed = 0, received = 0;
     int peers = 0;
-    for (const RankLoad& load : d.loads) {
+    for (int q = 0; q < d.ranks; ++q) {
+      const RankLoad& load = d.loads[std::size_t(q)];
       computed = std::max(computed, load.computed_elements);
-      received = std::max(received, load.received_nodes);
+      received = std::max(received, received_bytes_per_step(d, sim.rank_values(), q));
       peers = std::max(peers, load.peers);
     }
     const double mean = double(sim.mesh().element_count()) / r.ranks;
@@ -242,7 +243,7 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
                      {"max_over_mean_elements", d.max_over_mean_elements},
                      {"halo_nodes", d.halo_nodes},
                      {"max_computed_over_mean_elements", double(computed) / mean},
-                     {"max_received_bytes_per_step", 4 * sizeof(double) * received},
+                     {"max_received_bytes_per_step", received},
                      {"max_peers", peers},
                      {"contact_divided",
                       sim.contact() != nullptr && sim.contact()->divided_among_ranks()}};

@@ -185,6 +185,11 @@ RankValues rank_values(const DomainSplit& split, const std::vector<int>& entry_o
   return v;
 }
 
+std::size_t received_bytes_per_step(const DomainSplit& split, const RankValues& values, int r) {
+  return sizeof(double) * (4 * split.loads[std::size_t(r)].received_nodes + values.values.size() -
+                           values.owned[std::size_t(r)].size());
+}
+
 void exchange_after_kick(const DomainSplit& split, NodalState& state, RankValues& values,
                          std::vector<double>& buffer) {
   const std::size_t peers = split.peers.size();

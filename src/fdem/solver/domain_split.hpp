@@ -136,6 +136,11 @@ struct RankValues {
 /// The layout of values whose entry i rank entry_owner[i] computes.
 RankValues rank_values(const DomainSplit& split, const std::vector<int>& entry_owner);
 
+/// The bytes rank r receives in each exchange after the kick: u_next and v
+/// of the nodes of its load (RankLoad::received_nodes), then the other
+/// ranks' entries of `values`.
+std::size_t received_bytes_per_step(const DomainSplit& split, const RankValues& values, int r);
+
 /// The two exchanges after the kick (see the file comment): u_next and v
 /// of the halo and of the shared nodes from their owners into `state`,
 /// and every rank's entries of `values` into every rank's. Collective.

@@ -221,7 +221,7 @@ void Simulation::enable_domain(int rank, int ranks) {
     for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), k, r);
   }
   owner.push_back(0);
-  rank_values_ = rank_values(domain_, owner);
+  rank_values_ = fdem::rank_values(domain_, owner);
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
 }
 

@@ -112,6 +112,8 @@ class Simulation {
   void gather_state();
   /// The split; inactive (one rank) unless enable_domain was called.
   const DomainSplit& domain() const { return domain_; }
+  /// The values that ride in the exchange after the kick under the split.
+  const RankValues& rank_values() const { return rank_values_; }
 
   /// Between steps: puts u^n and v^{n-1/2} back in the buffers that
   /// state().u and state().v held after construction (each step swaps them
