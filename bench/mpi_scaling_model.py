@@ -32,9 +32,13 @@ One step of the rank with the most work:
                  16 steps)
     couples    = with DIVIDED_US, the records: up to 8 ranks point to
                  point in one round, the lengths read off the messages,
-                 (R - 1) * ALPHA; beyond, two rounds of Allgatherv (the
-                 counts, then the records), ceil(log2 R) * ALPHA each; plus
-                 144 * RECORDS * (R - 1) / R / BETA
+                 (R - 1) * ALPHA + 144 * RECORDS * (R - 1) / R / BETA;
+                 beyond, one Allgatherv of each rank's count and its
+                 expected records (the last step's count, an eighth more
+                 and 2: contact/couple_share.hpp), padded, and a second
+                 round for the rest on a fraction SECOND of the steps,
+                 ceil(log2 R) * ALPHA * (1 + SECOND)
+                 + 144 * (1.125 * RECORDS + 2 R) * (R - 1) / R / BETA
 
 and the serial step is T_E * E + REPLICATED_US + DIVIDED_US. T_E = 5.6 ns is fdem's
 element-step at one thread on the paper plate (docs/performance.md, Status),
@@ -50,6 +54,7 @@ ALPHA = 1.5e-6   # s, MPI latency of one message
 BETA = 12e9      # bytes/s
 T_E = 5.6e-9     # s per element-step, one thread
 DIRECT_RANKS = 8  # kDirectRanks (core/mpi_world.hpp)
+SECOND = 0.022   # steps with a second round: 103 of 4727 on 9 ranks of tests/cases/many_couples.toml
 
 
 def read_stats(path):
@@ -74,8 +79,11 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
     agreement = rounds * ALPHA / 16
     couples = 0.0
     if divided > 0:
-        latency = (r - 1) * ALPHA if r <= DIRECT_RANKS else 2 * rounds * ALPHA
-        couples = latency + 144 * records * (r - 1) / r / BETA
+        if r <= DIRECT_RANKS:
+            couples = (r - 1) * ALPHA + 144 * records * (r - 1) / r / BETA
+        else:
+            couples = (rounds * ALPHA * (1 + SECOND)
+                       + 144 * (1.125 * records + 2 * r) * (r - 1) / r / BETA)
     return (T_E * computed + replicated + divided / r,
             halo + shared + agreement + couples)
 

@@ -36,6 +36,8 @@ void unpack(const double* in, std::vector<CoupleForces>& results) {
 
 }  // namespace
 
+int expected_records(std::size_t last) { return int(last + last / 8 + 2); }
+
 std::vector<int32_t> balanced_first_bounds(const std::vector<Couple>& couples, int ranks,
                                            std::size_t elements) {
   std::vector<int32_t> bounds(std::size_t(ranks) + 1, 0);
@@ -81,35 +83,71 @@ void CoupleShare::exchange(std::size_t first, std::size_t last,
   mine_.clear();
   for (std::size_t c = first; c < last; ++c)
     if (results[c].touched) pack(c, results[c], mine_);
-  // Each rank's records start at the sum of the pieces before its own.
-  const std::vector<int>* pieces = &lengths_;
+  for (std::size_t c = 0; c < results.size(); ++c)
+    if (c < first || c >= last) results[c].touched = 0;
+  const auto unpack_all = [&](const double* from, std::size_t records) {
+    for (std::size_t k = 0; k < records; ++k) unpack(from + k * kRecord, results);
+  };
   if (ranks_ <= kDirectRanks) {
     // Point to point in one round, the lengths read off the messages: the
     // collective costs several times more for such short messages
     // (core/mpi_world.hpp), and a round of counts first as much again.
     all_.resize(std::size_t(std::accumulate(room_.begin(), room_.end(), 0)));
     gather_probed_from_peers(mine_, all_, room_, lengths_);
-    pieces = &room_;
-  } else {
-    // By MPI_Allgatherv: the counts, then the records.
-    const double mine = double(mine_.size() / kRecord);
-    counts_.resize(std::size_t(ranks_));
-    std::fill(lengths_.begin(), lengths_.end(), 1);
-    gather_from_ranks(std::span(&mine, 1), counts_, lengths_);
-    for (int r = 0; r < ranks_; ++r)
-      lengths_[std::size_t(r)] = int(counts_[std::size_t(r)]) * int(kRecord);
-    all_.resize(std::size_t(std::accumulate(lengths_.begin(), lengths_.end(), 0)));
-    gather_from_ranks(mine_, all_, lengths_);
+    const double* piece = all_.data();
+    for (int r = 0; r < ranks_; ++r) {
+      if (r != rank_) unpack_all(piece, std::size_t(lengths_[std::size_t(r)]) / kRecord);
+      piece += room_[std::size_t(r)];
+    }
+    return;
   }
-  for (std::size_t c = 0; c < results.size(); ++c)
-    if (c < first || c >= last) results[c].touched = 0;
-  const double* piece = all_.data();
+  // By MPI_Allgatherv, in one round when no rank has more records than the
+  // last step let the others expect of it: each rank's count, then up to
+  // its expected records, padded to them; the rest, if any, in a second.
+  const std::size_t count = mine_.size() / kRecord;
+  expected_.resize(std::size_t(ranks_), 0);
+  const auto& expected = expected_;
+  const auto first_records = [&](int r, std::size_t n) {
+    return std::min(n, std::size_t(expected[std::size_t(r)]));
+  };
+  std::size_t total = 0;
   for (int r = 0; r < ranks_; ++r) {
-    const double* end = piece + lengths_[std::size_t(r)];
-    if (r != rank_)
-      for (const double* record = piece; record < end; record += kRecord) unpack(record, results);
-    piece += (*pieces)[std::size_t(r)];
+    lengths_[std::size_t(r)] = 1 + expected[std::size_t(r)] * int(kRecord);
+    total += std::size_t(lengths_[std::size_t(r)]);
   }
+  piece_.assign(std::size_t(lengths_[std::size_t(rank_)]), 0.0);
+  piece_[0] = double(count);
+  std::copy_n(mine_.begin(), first_records(rank_, count) * kRecord, piece_.begin() + 1);
+  all_.resize(total);
+  gather_from_ranks(piece_, all_, lengths_);
+  counts_.resize(std::size_t(ranks_));
+  const double* piece = all_.data();
+  bool more = false;
+  for (int r = 0; r < ranks_; ++r) {
+    const auto n = std::size_t(piece[0]);
+    counts_[std::size_t(r)] = double(n);
+    if (r != rank_) unpack_all(piece + 1, first_records(r, n));
+    more |= n > first_records(r, n);
+    piece += lengths_[std::size_t(r)];
+  }
+  if (more) {
+    total = 0;
+    for (int r = 0; r < ranks_; ++r) {
+      const auto n = std::size_t(counts_[std::size_t(r)]);
+      lengths_[std::size_t(r)] = int((n - first_records(r, n)) * kRecord);
+      total += std::size_t(lengths_[std::size_t(r)]);
+    }
+    all_.resize(total);
+    const std::size_t sent = first_records(rank_, count) * kRecord;
+    gather_from_ranks(std::span(mine_).subspan(sent), all_, lengths_);
+    piece = all_.data();
+    for (int r = 0; r < ranks_; ++r) {
+      if (r != rank_) unpack_all(piece, std::size_t(lengths_[std::size_t(r)]) / kRecord);
+      piece += lengths_[std::size_t(r)];
+    }
+  }
+  for (int r = 0; r < ranks_; ++r)
+    expected_[std::size_t(r)] = expected_records(std::size_t(counts_[std::size_t(r)]));
 }
 
 void CoupleShare::gather_history(const std::vector<Couple>& couples, FrictionHistory& history) {

@@ -17,7 +17,9 @@
 /// CoupleForces of the couples with an active point, each to every rank
 /// (up to kDirectRanks ranks point to point in one round, the receivers
 /// reading the lengths off the messages, gather_probed_from_peers; beyond,
-/// two rounds of MPI_Allgatherv: the counts, then the records); the serial
+/// by MPI_Allgatherv, in one round while no rank has more such couples
+/// than expected_records of its count of the step before, which every rank
+/// knows; a second round brings the rest when one has); the serial
 /// sum of the narrow phase then runs on every rank, over every couple. A
 /// couple with no active point adds nothing to that sum, so it need not
 /// travel. The joint history of a couple lives on its rank only; before a
@@ -49,6 +51,12 @@ struct CoupleForces {
 /// couple takes about 65 ns on one thread of this machine, the two rounds
 /// of the first division 3.7-4.2 us on 2 ranks).
 constexpr std::size_t kCouplesDividedMin = 512;
+
+/// Beyond kDirectRanks ranks, the records a rank's first round holds when
+/// it had `last` of them the step before: `last` and an eighth, and 2 more,
+/// so that a count that grows slowly from step to step needs no second
+/// round, at the price of the padding (docs/performance.md, "MPI").
+int expected_records(std::size_t last);
 
 /// The first elements' ranges of `ranks` ranks for `couples` (ascending):
 /// bounds[r] to bounds[r + 1] (discrete element indices, bounds[0] = 0,
@@ -105,6 +113,8 @@ class CoupleShare {
   std::vector<double> counts_;    ///< records of each rank
   std::vector<int> lengths_;      ///< doubles from each rank
   std::vector<int> room_;         ///< the most doubles each rank sends: a record per couple
+  std::vector<int> expected_;     ///< beyond kDirectRanks, the records each rank's first round holds
+  std::vector<double> piece_;     ///< beyond kDirectRanks, this rank's first round
 };
 
 }  // namespace fdem
