@@ -6,8 +6,10 @@
 //   build/bench/domain_split_stats CASE [--set key=value ...] -- R1 R2 ...
 // Prints one row per R: elements, parts, the largest rank's owned and
 // computed elements over the mean, its received bytes per step (nodes and
-// the other ranks' values), its peers, the shared nodes, halo_nodes and the
-// bytes of the step's values (RankValues: the part sums, the prescribed
+// the other ranks' values), its peers, the shared nodes, the most of them
+// one rank owns (their per-node work, such as the contact's rebuild check
+// and its forces on f, falls to their owners), halo_nodes and the bytes of
+// the step's values (RankValues: the part sums, the prescribed
 // forces, the mass damping's blocks, the terms' own, one flag), which ride
 // in the exchange after the kick.
 #include <cstdio>
@@ -46,13 +48,13 @@ int main(int argc, char** argv) {
         (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
     const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
     const std::size_t elements = sim.mesh().element_count();
-    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %11s %10s\n", "R", "elements", "parts",
-                "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "halo_nodes",
-                "values_B");
+    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s\n", "R", "elements", "parts",
+                "owned/mean", "computed/mean", "received_B/step", "peers", "shared",
+                "max_shared_1", "halo_nodes", "values_B");
     for (const int r : ranks) {
       sim.enable_domain(0, r);
       const fdem::DomainSplit& d = sim.domain();
-      std::size_t computed = 0, received = 0, shared = 0;
+      std::size_t computed = 0, received = 0, shared = 0, most_shared = 0;
       int peers = 0;
       for (int q = 0; q < r; ++q) {
         const fdem::RankLoad& load = d.loads[std::size_t(q)];
@@ -60,12 +62,15 @@ int main(int argc, char** argv) {
         received = std::max(received, fdem::received_bytes_per_step(d, sim.rank_values(), q));
         peers = std::max(peers, load.peers);
       }
-      for (const auto& nodes : d.shared_nodes) shared += nodes.size();
+      for (const auto& nodes : d.shared_nodes) {
+        shared += nodes.size();
+        most_shared = std::max(most_shared, nodes.size());
+      }
       const double mean = double(elements) / r;
       const std::size_t values = sizeof(double) * sim.rank_values().values.size();
-      std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %11zu %10zu\n", r, elements,
+      std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %12zu %11zu %10zu\n", r, elements,
                   d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
-                  received, peers, shared, d.halo_nodes, values);
+                  received, peers, shared, most_shared, d.halo_nodes, values);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "domain_split_stats: %s\n", e.what());

@@ -6,18 +6,23 @@ bandwidth BETA = 12 GB/s; the figures of the Ohio State micro-benchmarks on
 such fabrics), from the loads that fdem's own split gives each rank:
 
     build/bench/domain_split_stats CASE [--set ...] -- 2 4 8 ... > STATS
-    /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS]
+    /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS [OWNED_US]]
 
 STATS is the tool's table (per R: the busiest rank's computed elements over
-the mean, the bytes it receives per step, its peers, the shared nodes); REPLICATED_US is the work every rank repeats
+the mean, the bytes it receives per step, its peers, the shared nodes, the
+most of them one rank owns); REPLICATED_US is the work every rank repeats
 each step (the contact and the nodal terms, measured on one rank: the
 contact phases of summary.json per step); DIVIDED_US is the part of the
-contact that the ranks divide (the narrow phase of a list of at least 512
-couples, contact/couple_share.hpp), RECORDS the couples with an active
-point a step, whose 144-byte records every rank receives (0 without).
-One step of the rank with the most work:
+contact that the ranks divide evenly (the couples of a list of at least
+512 and their boxes, contact/couple_share.hpp), RECORDS the couples with
+an active point a step, whose 144-byte records every rank receives (0
+without); OWNED_US the per-node work on the shared nodes that falls to
+their owners (the contact's rebuild check and its forces on f), of which
+the busiest owner does the share max_shared_1 / shared. One step of the
+rank with the most work:
 
     compute    = T_E * computed elements + REPLICATED_US + DIVIDED_US / R
+                 + OWNED_US * max_shared_1 / shared
     halo       = peers * ALPHA + halo bytes / BETA (point to point)
     shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
                  ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
@@ -40,7 +45,7 @@ One step of the rank with the most work:
                  ceil(log2 R) * ALPHA * (1 + SECOND)
                  + 144 * (1.125 * RECORDS + 2 R) * (R - 1) / R / BETA
 
-and the serial step is T_E * E + REPLICATED_US + DIVIDED_US. T_E = 5.6 ns is fdem's
+and the serial step is T_E * E + REPLICATED_US + DIVIDED_US + OWNED_US. T_E = 5.6 ns is fdem's
 element-step at one thread on the paper plate (docs/performance.md, Status),
 for every rank size: a rank's smaller share fits its caches better, which
 the model does not credit. Weak scaling keeps the busiest rank's load of
@@ -61,14 +66,19 @@ def read_stats(path):
     rows = {}
     for line in open(path):
         f = line.split()
-        if len(f) == 10 and f[0].isdigit():
+        if len(f) == 11 and f[0].isdigit():
             r = int(f[0])
             rows[r] = dict(elements=int(f[1]), computed=float(f[4]), received=int(f[5]),
-                           peers=int(f[6]), shared=int(f[7]), values=int(f[9]))
+                           peers=int(f[6]), shared=int(f[7]), most_shared=int(f[8]))
     return rows
 
 
-def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
+def own_work(row, owned):
+    """The share of the owners' per-node work on the busiest owner."""
+    return owned * row["most_shared"] / max(row["shared"], 1)
+
+
+def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
     e = row["elements"]
     computed = row["computed"] * (per_rank if per_rank else e / r)
     rounds = math.ceil(math.log2(r))
@@ -84,29 +94,31 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0):
         else:
             couples = (rounds * ALPHA * (1 + SECOND)
                        + 144 * (1.125 * records + 2 * r) * (r - 1) / r / BETA)
-    return (T_E * computed + replicated + divided / r,
+    return (T_E * computed + replicated + divided / r + own_work(row, owned),
             halo + shared + agreement + couples)
 
 
 def main():
-    if len(sys.argv) not in (3, 5):
+    if len(sys.argv) not in (3, 5, 6):
         sys.exit(__doc__)
     rows = read_stats(sys.argv[1])
     replicated = float(sys.argv[2]) * 1e-6
-    divided = float(sys.argv[3]) * 1e-6 if len(sys.argv) == 5 else 0.0
-    records = int(sys.argv[4]) if len(sys.argv) == 5 else 0
-    extra = dict(divided=divided, records=records)
+    divided = float(sys.argv[3]) * 1e-6 if len(sys.argv) >= 5 else 0.0
+    records = int(sys.argv[4]) if len(sys.argv) >= 5 else 0
+    owned = float(sys.argv[5]) * 1e-6 if len(sys.argv) == 6 else 0.0
+    extra = dict(divided=divided, records=records, owned=owned)
     e = next(iter(rows.values()))["elements"]
-    serial = T_E * e + replicated + divided
+    serial = T_E * e + replicated + divided + owned
     print(f"strong scaling, {e:,} elements, {replicated * 1e6:.1f} us replicated a step"
-          + (f", {divided * 1e6:.1f} us divided, {records} records" if divided else ""))
+          + (f", {divided * 1e6:.1f} us divided, {records} records" if divided else "")
+          + (f", {owned * 1e6:.1f} us on the shared nodes' owners" if owned else ""))
     print(f"{'R':>5} {'efficiency':>10} {'us/step':>9} {'compute':>8} {'exchange':>9}")
     for r, row in sorted(rows.items()):
         c, x = step(row, r, replicated, **extra)
         print(f"{r:5d} {serial / r / (c + x):10.1%} {1e6 * (c + x):9.1f} {1e6 * c:8.1f} {1e6 * x:9.1f}")
     if 32 in rows:
         per_rank = e / 32
-        one = T_E * per_rank + replicated + divided / 32
+        one = T_E * per_rank + replicated + divided / 32 + own_work(rows[32], owned)
         print(f"\nweak scaling, {per_rank:,.0f} elements per rank (the loads of R = 32)")
         for r in (32, 64, 128, 256):
             c, x = step(rows[32], r, replicated, per_rank, **extra)
@@ -119,7 +131,7 @@ def main():
             per = 100.0
             while True:
                 c, x = step(rows[r], r, replicated, per, **extra)
-                if c - replicated - divided / r >= x:
+                if c - replicated - divided / r - own_work(rows[r], owned) >= x:
                     break
                 per *= 1.05
             print(f"  R = {r}: {per:,.0f}")
