@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
     const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
     const std::size_t elements = sim.mesh().element_count();
     std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s\n", "R", "elements", "parts",
-                "owned/mean", "computed/mean", "received_B/step", "peers", "shared",
-                "max_shared_1", "halo_nodes", "values_B");
+                "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "max_shared_1",
+                "halo_nodes", "values_B");
     for (const int r : ranks) {
       sim.enable_domain(0, r);
       const fdem::DomainSplit& d = sim.domain();
@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
       const double mean = double(elements) / r;
       const std::size_t values = sizeof(double) * sim.rank_values().values.size();
       std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %12zu %11zu %10zu\n", r, elements,
-                  d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
-                  received, peers, shared, most_shared, d.halo_nodes, values);
+                  d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean, received,
+                  peers, shared, most_shared, d.halo_nodes, values);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "domain_split_stats: %s\n", e.what());

@@ -46,7 +46,7 @@ struct Contact::Impl {
   std::unique_ptr<NarrowBase> narrow;
   std::vector<double> node_force;
   std::vector<uint8_t> in_contact;
-  std::vector<int32_t> loaded_nodes;  ///< where add_forces adds to f: the surface nodes this rank owns
+  std::vector<int32_t> loaded_nodes;  ///< the surface nodes this rank owns: add_forces' f
   std::vector<int32_t> own_surface;   ///< their positions in discrete.surface_nodes
   std::optional<bool> rebuild_due;    ///< the ranks' agreement for the next pass, if any
 

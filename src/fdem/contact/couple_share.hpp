@@ -113,8 +113,8 @@ class CoupleShare {
   std::vector<double> counts_;    ///< records of each rank
   std::vector<int> lengths_;      ///< doubles from each rank
   std::vector<int> room_;         ///< the most doubles each rank sends: a record per couple
-  std::vector<int> expected_;     ///< beyond kDirectRanks, the records each rank's first round holds
-  std::vector<double> piece_;     ///< beyond kDirectRanks, this rank's first round
+  std::vector<int> expected_;  ///< beyond kDirectRanks, the records each rank's first round holds
+  std::vector<double> piece_;  ///< beyond kDirectRanks, this rank's first round
 };
 
 }  // namespace fdem

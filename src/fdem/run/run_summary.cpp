@@ -239,14 +239,14 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
       peers = std::max(peers, load.peers);
     }
     const double mean = double(sim.mesh().element_count()) / r.ranks;
-    j["parallel"] = {{"ranks", r.ranks},
-                     {"max_over_mean_elements", d.max_over_mean_elements},
-                     {"halo_nodes", d.halo_nodes},
-                     {"max_computed_over_mean_elements", double(computed) / mean},
-                     {"max_received_bytes_per_step", received},
-                     {"max_peers", peers},
-                     {"contact_divided",
-                      sim.contact() != nullptr && sim.contact()->divided_among_ranks()}};
+    j["parallel"] = {
+        {"ranks", r.ranks},
+        {"max_over_mean_elements", d.max_over_mean_elements},
+        {"halo_nodes", d.halo_nodes},
+        {"max_computed_over_mean_elements", double(computed) / mean},
+        {"max_received_bytes_per_step", received},
+        {"max_peers", peers},
+        {"contact_divided", sim.contact() != nullptr && sim.contact()->divided_among_ranks()}};
   }
   const CheckpointLog& k = r.checkpoints;
   j["checkpoint"] = {{"file", "checkpoint.bin"},

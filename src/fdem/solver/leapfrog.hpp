@@ -80,7 +80,7 @@ class Leapfrog {
   /// threads' measured speeds.
   WorkSplit split_;
   std::vector<double> block_kinetic_;    ///< kinetic energy per block, on energy steps [J/m]
-  std::vector<double> block_damping_;    ///< mass-damping loss per block, each step [J/m]; empty without
+  std::vector<double> block_damping_;    ///< mass-damping loss per block [J/m]; none without
   std::vector<long> prescribed_blocks_;  ///< the blocks that hold prescribed dofs, sorted
   const DomainSplit* domain_ = nullptr;
 };

@@ -210,7 +210,8 @@ void Simulation::enable_domain(int rank, int ranks) {
   // node.
   std::vector<int> owner;
   for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
-  for (const int32_t d : prescribed_->dofs()) owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
+  for (const int32_t d : prescribed_->dofs())
+    owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
   for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
     owner.push_back(domain_.node_owner[b * std::size_t(Leapfrog::kNodeBlock)]);
   // Then each nodal term's values (ForceTerm::values_per_rank), rank by rank.
@@ -262,13 +263,15 @@ bool Simulation::halo_forward() {
   for (const std::span<double> piece : pieces) at = std::copy(piece.begin(), piece.end(), at);
   for (std::size_t i = 0; i < nodal_.size(); ++i) {
     const auto [first, k] = term_values_[i];
-    nodal_[i]->put_rank_values(state_, std::span(values).subspan(first + k * std::size_t(domain_.rank), k));
+    nodal_[i]->put_rank_values(state_,
+                               std::span(values).subspan(first + k * std::size_t(domain_.rank), k));
   }
   values.back() = wanted ? 1.0 : 0.0;
   exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
   for (std::size_t i = 0; i < nodal_.size(); ++i) {
     const auto [first, k] = term_values_[i];
-    nodal_[i]->take_rank_values(std::span<const double>(values).subspan(first, k * std::size_t(domain_.ranks)));
+    nodal_[i]->take_rank_values(
+        std::span<const double>(values).subspan(first, k * std::size_t(domain_.ranks)));
   }
   at = values.begin();
   for (const std::span<double> piece : pieces) {

@@ -226,7 +226,7 @@ class Simulation {
   int energy_every_;
 
   std::vector<double> prescribed_force_;  ///< f^n at the prescribed dofs, for their reaction
-  RankValues rank_values_;  ///< halo_forward's values under a domain split
+  RankValues rank_values_;                ///< halo_forward's values under a domain split
   /// Where each nodal term's values start in rank_values_, and how many
   /// each rank has.
   std::vector<std::pair<std::size_t, std::size_t>> term_values_;
