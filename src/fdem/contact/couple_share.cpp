@@ -106,13 +106,12 @@ void CoupleShare::exchange(std::size_t first, std::size_t last,
   // its expected records, padded to them; the rest, if any, in a second.
   const std::size_t count = mine_.size() / kRecord;
   expected_.resize(std::size_t(ranks_), 0);
-  const auto& expected = expected_;
   const auto first_records = [&](int r, std::size_t n) {
-    return std::min(n, std::size_t(expected[std::size_t(r)]));
+    return std::min(n, std::size_t(expected_[std::size_t(r)]));
   };
   std::size_t total = 0;
   for (int r = 0; r < ranks_; ++r) {
-    lengths_[std::size_t(r)] = 1 + expected[std::size_t(r)] * int(kRecord);
+    lengths_[std::size_t(r)] = 1 + expected_[std::size_t(r)] * int(kRecord);
     total += std::size_t(lengths_[std::size_t(r)]);
   }
   piece_.assign(std::size_t(lengths_[std::size_t(rank_)]), 0.0);
