@@ -33,8 +33,8 @@ rank with the most work:
                  RankValues), no latency of their own; until they rode
                  there, one MPI_Allreduce a step cost ceil(log2 R) *
                  (ALPHA + values bytes / BETA), 11.6 us at 32 ranks
-    agreement  = ceil(log2 R) * ALPHA / 16 (signals and checkpoints, every
-                 16 steps)
+    (the signals and the checkpoint clock, once an MPI_Allreduce every 16
+    steps, ride in the values too)
     couples    = with DIVIDED_US, the records: up to 8 ranks point to
                  point in one round, the lengths read off the messages,
                  (R - 1) * ALPHA + 144 * RECORDS * (R - 1) / R / BETA;
@@ -86,7 +86,6 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
     halo_bytes = row["received"] - (0 if r <= DIRECT_RANKS else shared_bytes * (r - 1) // r)
     halo = row["peers"] * ALPHA + halo_bytes / BETA
     shared = 0.0 if r <= DIRECT_RANKS else rounds * ALPHA + shared_bytes * (r - 1) / r / BETA
-    agreement = rounds * ALPHA / 16
     couples = 0.0
     if divided > 0:
         if r <= DIRECT_RANKS:
@@ -95,7 +94,7 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
             couples = (rounds * ALPHA * (1 + SECOND)
                        + 144 * (1.125 * records + 2 * r) * (r - 1) / r / BETA)
     return (T_E * computed + replicated + divided / r + own_work(row, owned),
-            halo + shared + agreement + couples)
+            halo + shared + couples)
 
 
 def main():

@@ -76,12 +76,6 @@ int max_over_ranks(int value) {
   return max;
 }
 
-void max_over_ranks(std::span<int> values) {
-  if (!g_started) return;
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_INT, MPI_MAX,
-                MPI_COMM_WORLD);
-}
-
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>& counts) {
   if (!g_started) {
@@ -140,8 +134,6 @@ std::optional<RankMessage> poll_rank_message() { return std::nullopt; }
 void sum_over_ranks(std::span<double>) {}
 
 int max_over_ranks(int value) { return value; }
-
-void max_over_ranks(std::span<int>) {}
 
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,
                        const std::vector<int>&) {

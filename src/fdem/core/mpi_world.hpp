@@ -51,8 +51,6 @@ std::optional<RankMessage> poll_rank_message();
 void sum_over_ranks(std::span<double> values);
 /// The largest `value` of the ranks.
 int max_over_ranks(int value);
-/// The largest of each element over the ranks, in place.
-void max_over_ranks(std::span<int> values);
 /// Every rank's `mine`, rank by rank, into `all` (MPI_Allgatherv); `counts`
 /// holds each rank's length.
 void gather_from_ranks(std::span<const double> mine, std::span<double> all,

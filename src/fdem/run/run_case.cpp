@@ -1,6 +1,5 @@
 #include "fdem/run/run_case.hpp"
 
-#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -105,29 +104,20 @@ int stop_signal(const RunOptions& o) {
   return o.split_over_ranks ? max_over_ranks(interrupt_signal()) : interrupt_signal();
 }
 
-/// What every rank does after a step.
-struct AfterStep {
-  int signal = 0;           ///< the signal that asks to stop, 0: none
-  bool checkpoint = false;  ///< a checkpoint is due (rank 0's clock)
-};
-
-/// Steps between the agreements of the ranks of a domain split (after_step):
-/// a reduction over the ranks costs a few microseconds, a sizeable part of
-/// a step of 10^4 elements per rank, and a signal or a checkpoint may wait
-/// 16 steps (well under a millisecond).
-constexpr std::size_t kAgreeEvery = 16;
-
-/// After each step: this process's signal and `checkpoint_due`, or under a
-/// domain split, after every kAgreeEvery-th step, the largest signal of the
-/// ranks and rank 0's wish for a checkpoint (collective: every rank asks
-/// after the same steps, so that all stop, or gather the state for a
-/// checkpoint, at the same step), and nothing after the others.
-AfterStep after_step(const RunOptions& o, std::size_t step, bool checkpoint_due) {
-  if (!o.split_over_ranks) return {interrupt_signal(), checkpoint_due};
-  if (step % kAgreeEvery != 0) return {};
-  std::array<int, 2> agreed = {interrupt_signal(), checkpoint_due ? 1 : 0};
-  max_over_ranks(agreed);
-  return {agreed[0], agreed[1] != 0};
+/// One step, and what to do after it: stop (a signal) or write a
+/// checkpoint (`checkpoint_due`, rank 0's clock). Under a domain split every
+/// rank's wish rides in the step's own exchange (Simulation::set_run_wish),
+/// so that all stop, or gather the state for a checkpoint, after the same
+/// step, without a message of their own: a signal that arrives during a
+/// step takes effect after the next.
+Simulation::RunWish step_once(const RunOptions& o, Simulation& sim, bool checkpoint_due) {
+  if (!o.split_over_ranks) {
+    sim.step();
+    return {interrupt_signal(), checkpoint_due};
+  }
+  sim.set_run_wish({interrupt_signal(), checkpoint_due});
+  sim.step();
+  return sim.agreed_run_wish();
 }
 
 /// Writes the checkpoint of the run after the state is gathered from every
@@ -175,8 +165,7 @@ int follow_run(const Case& c, const RunOptions& o, RunState& r) {
   Simulation& sim = *r.sim;
   try {
     while (sim.step_index() < sim.total_steps()) {
-      sim.step();
-      const AfterStep next = after_step(o, sim.step_index(), false);
+      const Simulation::RunWish next = step_once(o, sim, false);
       if (next.signal != 0) break;
       if (next.checkpoint) sim.gather_state();
     }
@@ -201,10 +190,9 @@ void simulate(const Case& c, const RunOptions& o, RunState& r) {
   auto last_checkpoint = Clock::now();
   try {
     while (sim.step_index() < sim.total_steps()) {
-      sim.step();
+      const Simulation::RunWish next =
+          step_once(o, sim, every > 0 && seconds_since(last_checkpoint) >= every);
       progress.update(sim.step_index());
-      const AfterStep next = after_step(o, sim.step_index(),
-                                        every > 0 && seconds_since(last_checkpoint) >= every);
       if (next.signal != 0) break;
       if (next.checkpoint) {
         checkpoint(o.output_dir, c, r, wall());

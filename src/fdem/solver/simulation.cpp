@@ -206,21 +206,24 @@ void Simulation::enable_domain(int rank, int ranks) {
   for (const auto& term : nodal_) term->set_domain(domain_);
   // The entries of the ranks' values: the bulk term's part sums (3 per
   // part), the forces at the prescribed dofs, the blocks' mass-damping
-  // losses (none without), the nodal terms' own, rank 0's wish for every
-  // node.
+  // losses (none without), the nodal terms' own, the run's wishes, rank
+  // 0's wish for every node.
   std::vector<int> owner;
   for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
   for (const int32_t d : prescribed_->dofs())
     owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
   for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
     owner.push_back(domain_.node_owner[b * std::size_t(Leapfrog::kNodeBlock)]);
-  // Then each nodal term's values (ForceTerm::values_per_rank), rank by rank.
+  // Then each nodal term's values (ForceTerm::values_per_rank), rank by
+  // rank, and each rank's run wish (set_run_wish).
   term_values_.clear();
   for (const auto& term : nodal_) {
     const std::size_t k = term->values_per_rank();
     term_values_.push_back({owner.size(), k});
     for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), k, r);
   }
+  wish_values_ = owner.size();
+  for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), 2, r);
   owner.push_back(0);
   rank_values_ = fdem::rank_values(domain_, owner);
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
@@ -266,8 +269,16 @@ bool Simulation::halo_forward() {
     nodal_[i]->put_rank_values(state_,
                                std::span(values).subspan(first + k * std::size_t(domain_.rank), k));
   }
+  double* const wishes = values.data() + wish_values_;
+  wishes[2 * domain_.rank] = double(run_wish_.signal);
+  wishes[2 * domain_.rank + 1] = run_wish_.checkpoint ? 1.0 : 0.0;
   values.back() = wanted ? 1.0 : 0.0;
   exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
+  agreed_wish_ = {};
+  for (int r = 0; r < domain_.ranks; ++r) {
+    agreed_wish_.signal = std::max(agreed_wish_.signal, int(wishes[2 * r]));
+    agreed_wish_.checkpoint |= wishes[2 * r + 1] != 0;
+  }
   for (std::size_t i = 0; i < nodal_.size(); ++i) {
     const auto [first, k] = term_values_[i];
     nodal_[i]->take_rank_values(

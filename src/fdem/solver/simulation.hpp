@@ -115,6 +115,20 @@ class Simulation {
   /// The values that ride in the exchange after the kick under the split.
   const RankValues& rank_values() const { return rank_values_; }
 
+  /// What the run around the simulation asks of it after a step: to stop
+  /// (the signal, 0 for none) and to gather the state for a checkpoint.
+  struct RunWish {
+    int signal = 0;
+    bool checkpoint = false;
+  };
+  /// Under a domain decomposition, this rank's wish for after the next
+  /// step, which rides in that step's exchange (RankValues) to every rank.
+  void set_run_wish(RunWish wish) { run_wish_ = wish; }
+  /// After a step under a domain decomposition: every rank's wish of that
+  /// step taken together (the largest signal; a checkpoint if any rank
+  /// wished one), the same on every rank.
+  RunWish agreed_run_wish() const { return agreed_wish_; }
+
   /// Between steps: puts u^n and v^{n-1/2} back in the buffers that
   /// state().u and state().v held after construction (each step swaps them
   /// with u_next and v_prev), exchanging the contents with them, so that
@@ -189,8 +203,9 @@ class Simulation {
   /// pass's part sums (BulkForceTerm::rank_sums), the forces at the
   /// prescribed dofs, the blocks' mass-damping losses
   /// (Leapfrog::block_damping), the nodal terms' own values
-  /// (ForceTerm::put_rank_values, take_rank_values) and whether rank 0's
-  /// observers want every node this step (the return); then an inverted element of any rank's parts
+  /// (ForceTerm::put_rank_values, take_rank_values), the run's wishes
+  /// (set_run_wish) and whether rank 0's observers want every node this
+  /// step (the return); then an inverted element of any rank's parts
   /// (InstabilityError, on every rank). A no-op without domain
   /// decomposition. No halo goes back: each rank computes its ghost
   /// elements itself, so its nodes' forces are whole.
@@ -230,6 +245,8 @@ class Simulation {
   /// Where each nodal term's values start in rank_values_, and how many
   /// each rank has.
   std::vector<std::pair<std::size_t, std::size_t>> term_values_;
+  std::size_t wish_values_ = 0;  ///< where the ranks' run wishes start in rank_values_, 2 each
+  RunWish run_wish_, agreed_wish_;
   std::vector<int32_t> loaded_dofs_;      ///< the dofs the nodal terms add to, sorted
   bool every_dof_loaded_ = false;         ///< some nodal term loads every dof (gravity)
   EnergyLedger ledger_;
