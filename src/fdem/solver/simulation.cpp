@@ -255,7 +255,10 @@ void Simulation::keep_prescribed_forces() {
 }
 
 bool Simulation::halo_forward() {
-  if (!domain_.active()) return false;
+  if (!domain_.active()) {
+    agreed_wish_ = run_wish_;  // one process agrees with itself
+    return false;
+  }
   bool wanted = false;
   for (const StepObserver* o : observers_) wanted |= o->wants_every_node(step_, dt_);
   // Each piece in and out of the values in the order of enable_domain.

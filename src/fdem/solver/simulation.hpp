@@ -126,7 +126,7 @@ class Simulation {
   void set_run_wish(RunWish wish) { run_wish_ = wish; }
   /// After a step under a domain decomposition: every rank's wish of that
   /// step taken together (the largest signal; a checkpoint if any rank
-  /// wished one), the same on every rank.
+  /// wished one), the same on every rank; without one, this process's.
   RunWish agreed_run_wish() const { return agreed_wish_; }
 
   /// Between steps: puts u^n and v^{n-1/2} back in the buffers that
