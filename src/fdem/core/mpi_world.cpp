@@ -147,26 +147,6 @@ void abort_all_ranks(int status) { std::_Exit(status); }
 
 #endif
 
-void gather_from_peers(std::span<const double> mine, std::span<double> all,
-                       const std::vector<int>& counts) {
-  std::vector<int> peers;
-  std::vector<std::span<const double>> sends;
-  std::vector<std::span<double>> recvs;
-  std::size_t at = 0;
-  for (int r = 0; r < int(counts.size()); ++r) {
-    const std::span<double> piece = all.subspan(at, std::size_t(counts[std::size_t(r)]));
-    at += piece.size();
-    if (r == g_rank) {
-      std::copy(mine.begin(), mine.end(), piece.begin());
-      continue;
-    }
-    peers.push_back(r);
-    sends.push_back(mine);
-    recvs.push_back(piece);
-  }
-  exchange_with_ranks(peers, sends, recvs);
-}
-
 void gather_probed_from_peers(std::span<const double> mine, std::span<double> all,
                               const std::vector<int>& room, std::vector<int>& counts) {
   std::vector<std::size_t> offset(room.size() + 1, 0);

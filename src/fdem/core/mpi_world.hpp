@@ -74,7 +74,7 @@ void exchange_with_ranks(const std::vector<int>& peers,
 constexpr std::size_t kMessageDoubles = 4096 / sizeof(double) - 8;
 
 /// The most ranks among which fdem's all-to-all exchanges of short
-/// messages go point to point (exchange_with_ranks, gather_from_peers)
+/// messages go point to point (exchange_with_ranks, gather_probed_from_peers)
 /// rather than by a collective: on 2 ranks of this machine OpenMPI's
 /// Allgatherv of a few kB took 5.2-5.9 us against 1.0-1.2 us point to point
 /// (docs/performance.md, "MPI"); with more ranks, each rank's R - 1
@@ -82,20 +82,14 @@ constexpr std::size_t kMessageDoubles = 4096 / sizeof(double) - 8;
 /// bench/mpi_scaling_model.py).
 constexpr int kDirectRanks = 8;
 
-/// gather_from_ranks by point to point, `mine` sent to every other rank
-/// (exchange_with_ranks): for short messages on at most kDirectRanks ranks.
-/// Collective.
-void gather_from_peers(std::span<const double> mine, std::span<double> all,
-                       const std::vector<int>& counts);
-
-/// gather_from_peers for pieces of lengths the receivers do not know, in
-/// one round: `mine` to every other rank, rank r's piece into `all` at the
+/// gather_from_ranks by point to point, for pieces of lengths the receivers
+/// do not know, in one round: `mine` to every other rank, rank r's piece into `all` at the
 /// sum of the rooms before r (it holds at most room[r] doubles: a longer
 /// one is an internal error, which aborts every rank) and its length into
 /// counts[r]. The receivers learn the lengths from the messages
 /// themselves (MPI_Probe), in pieces of kMessageDoubles ended by a shorter
-/// one, where gather_from_peers needs a round of counts first. Collective;
-/// for at most kDirectRanks ranks.
+/// one, with no round of counts first. Collective; for short messages on
+/// at most kDirectRanks ranks.
 void gather_probed_from_peers(std::span<const double> mine, std::span<double> all,
                               const std::vector<int>& room, std::vector<int>& counts);
 
