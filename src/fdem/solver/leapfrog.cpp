@@ -1,5 +1,7 @@
 #include "fdem/solver/leapfrog.hpp"
 
+#include <numeric>
+
 #include "fdem/core/mpi_world.hpp"
 #include "fdem/core/parallel.hpp"
 #include "fdem/solver/kick_drift.hpp"
@@ -88,9 +90,7 @@ double Leapfrog::sum_blocks(std::vector<double>& per_block) const {
       if (!domain_->owns_block(b)) per_block[std::size_t(b)] = 0;
     sum_over_ranks(per_block);
   }
-  double sum = 0;
-  for (double block : per_block) sum += block;
-  return sum;
+  return std::accumulate(per_block.begin(), per_block.end(), 0.0);  // in block order
 }
 
 double Leapfrog::kinetic_energy(const NodalState& s) {
@@ -114,9 +114,7 @@ void Leapfrog::block_damping_losses(const NodalState& s, double dt) {
 
 void Leapfrog::add_damping_loss(double& damping) const {
   if (block_damping_.empty()) return;
-  double sum = 0;
-  for (double block : block_damping_) sum += block;
-  damping += sum;
+  damping += std::accumulate(block_damping_.begin(), block_damping_.end(), 0.0);
 }
 
 }  // namespace fdem
