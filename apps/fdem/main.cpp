@@ -10,8 +10,10 @@
 //   fdem report out/sweep_small
 //   fdem --version
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -80,6 +82,38 @@ CLI::Validator count_from_one(const std::string& what) {
       "1..9999");
 }
 
+/// This rank's factor in FDEM_RANK_SLOWDOWN, "RANK:FACTOR[,RANK:FACTOR...]"
+/// (docs/cluster.md): its element pass made FACTOR times as long, a slower
+/// processor emulated for the tests and benchmarks of the ranks' balance;
+/// 1 when the variable is unset or names another rank. Throws InputError
+/// naming the variable for any other text.
+double rank_slowdown(int rank) {
+  const char* text = std::getenv("FDEM_RANK_SLOWDOWN");
+  if (!text || !*text) return 1;
+  const std::string all = text;
+  const auto refuse = [&] {
+    return fdem::InputError("FDEM_RANK_SLOWDOWN='" + all +
+                            "': expected RANK:FACTOR[,RANK:FACTOR...], each RANK a whole "
+                            "number from 0, each FACTOR a number from 1 to 100");
+  };
+  double mine = 1;
+  for (std::size_t at = 0; at <= all.size();) {
+    const std::size_t end = std::min(all.find(',', at), all.size());
+    const std::string item = all.substr(at, end - at);
+    const std::size_t colon = item.find(':');
+    if (colon == 0 || colon == std::string::npos || colon > 6 ||
+        item.find_first_not_of("0123456789") != colon)
+      throw refuse();
+    char* stop = nullptr;
+    const std::string factor_text = item.substr(colon + 1);
+    const double factor = std::strtod(factor_text.c_str(), &stop);
+    if (factor_text.empty() || *stop != '\0' || !(factor >= 1 && factor <= 100)) throw refuse();
+    if (std::stoi(item.substr(0, colon)) == rank) mine = factor;
+    at = end + 1;
+  }
+  return mine;
+}
+
 /// The exit status once standard output has been flushed: a full disk or
 /// a closed pipe there (`fdem mesh ... > /dev/full`) fails the command.
 int with_flushed_stdout(int status) {
@@ -98,6 +132,7 @@ int run_command(int argc, char** argv) {
   std::vector<std::string> overrides;
   int threads = 0, jobs = 0;
   bool quiet = false;
+  std::string balance = "speed";
 
   CLI::App* run = app.add_subcommand("run", "run a case and write its output folder");
   CLI::Option* run_case_option = run->add_option("case", case_path, "case file (TOML)");
@@ -122,6 +157,11 @@ int run_command(int argc, char** argv) {
           },
           "0..9999"));
   run->add_flag("--quiet", quiet, "no progress line");
+  run->add_option("--balance", balance,
+                  "under mpirun: 'speed' (default) moves element parts between the ranks to "
+                  "follow their measured speeds; 'count' keeps the split by element count. "
+                  "The results are the same")
+      ->check(CLI::IsMember({"speed", "count"}));
 
   CLI::App* mesh = app.add_subcommand("mesh", "build the mesh of a case, print its statistics");
   mesh->add_option("case", case_path, "case file (TOML)")->required();
@@ -199,6 +239,8 @@ int run_command(int argc, char** argv) {
     // Under mpirun -np R > 1: the model split over the ranks; rank 0 reports.
     options.split_over_ranks = fdem::mpi_ranks() > 1;
     options.quiet = quiet || fdem::mpi_rank() > 0;
+    options.follow_rank_speeds = balance == "speed";
+    options.rank_slowdown = rank_slowdown(fdem::mpi_rank());
     reading_case = false;
     return fdem::run_case(c, options);
   } catch (const fdem::InputError& e) {

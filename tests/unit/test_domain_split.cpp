@@ -42,10 +42,16 @@ ElementSet plate(bool shuffled) {
 
 // Every rank's view, against the definition in domain_split.hpp, with the
 // nodes `shared` to every rank.
-void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {}) {
+// `owners`: each part's rank (split_domain's argument), empty: by count.
+void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {},
+                 const std::vector<int>& owners = {}) {
   const std::vector<long> part = part_of(set);
   std::vector<DomainSplit> all;
-  for (int r = 0; r < ranks; ++r) all.push_back(split_domain(set, r, ranks, kNodeBlock, shared));
+  for (int r = 0; r < ranks; ++r)
+    all.push_back(split_domain(set, r, ranks, kNodeBlock, shared, owners));
+  if (!owners.empty()) {
+    EXPECT_EQ(all.front().part_owner, owners);
+  }
   const DomainSplit& first = all.front();
   std::set<int32_t> shared_set(shared.nodes.begin(), shared.nodes.end());
   const auto is_shared = [&](int32_t n) { return shared.every || shared_set.count(n) > 0; };
@@ -307,6 +313,41 @@ TEST(DomainSplit, RankValuesListEachEntryUnderItsOwner) {
         EXPECT_EQ(v.gather_counts[std::size_t(r)],
                   int(4 * d.shared_nodes[std::size_t(r)].size() + v.owned[std::size_t(r)].size()));
     }
+  }
+}
+
+// The ranks' balance (solver/rank_balance.hpp) cuts the bands in
+// proportion to their speeds: with equal speeds the split by count, with
+// others each rank's elements within a part of its share E s_r / sum(s),
+// every rank a part at least, and every split it makes keeps the
+// guarantees of check_split.
+TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
+  const ElementSet set = plate(false);
+  for (int ranks = 2; ranks <= 16; ++ranks) {
+    SCOPED_TRACE(ranks);
+    EXPECT_EQ(part_owners_by_speed(set, std::vector<double>(std::size_t(ranks), 2.5)),
+              split_domain(set, 0, ranks, kNodeBlock).part_owner);
+  }
+  const std::size_t part = (set.size() + set.part_count() - 1) / set.part_count();
+  const std::vector<std::vector<double>> cases = {
+      {1, 3}, {3, 1}, {1, 2, 1}, {5, 1, 1, 5}, {1, 1000, 1}, {1000, 1, 1, 1, 1}};
+  for (const std::vector<double>& speeds : cases) {
+    const int ranks = int(speeds.size());
+    SCOPED_TRACE(::testing::PrintToString(speeds));
+    const std::vector<int> owner = part_owners_by_speed(set, speeds);
+    ASSERT_EQ(owner.size(), set.part_count());
+    EXPECT_TRUE(std::is_sorted(owner.begin(), owner.end()));
+    EXPECT_EQ(std::set<int>(owner.begin(), owner.end()).size(), std::size_t(ranks));
+    const std::vector<std::size_t> owned = owned_element_counts(set, owner, ranks);
+    double total = 0;
+    for (double v : speeds) total += v;
+    bool squeezed = false;  // some rank holds the one part it must keep
+    for (int r = 0; r < ranks; ++r) squeezed |= owned[std::size_t(r)] <= part;
+    for (int r = 0; r < ranks && !squeezed; ++r) {
+      const double share = double(set.size()) * speeds[std::size_t(r)] / total;
+      EXPECT_NEAR(double(owned[std::size_t(r)]), share, double(part)) << "rank " << r;
+    }
+    check_split(set, ranks, {}, owner);
   }
 }
 

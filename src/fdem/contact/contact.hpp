@@ -96,7 +96,9 @@ class Contact {
   /// divided among the ranks (couple_share.hpp), add_forces() computing
   /// this rank's couples and receiving the others', with the same forces,
   /// energies and node fields on every rank as on one process. Every rank
-  /// must call add_forces() at the same steps (it is collective).
+  /// must call add_forces() at the same steps (it is collective). Called
+  /// again with new owners (the ranks' split moved), only the nodes change
+  /// hands: the couples stay with their ranks.
   void divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner);
   /// Under a domain decomposition, after the kick of the step before:
   /// whether a surface node this rank owns has moved past the skin at

@@ -82,6 +82,8 @@ class CoupleShare {
   std::pair<std::size_t, std::size_t> own_couples(const std::vector<Couple>& couples);
   /// Whether the couples are divided among the ranks.
   bool divided() const { return !bounds_.empty(); }
+  /// Whether this is the share of rank `rank` of `ranks`.
+  bool of_rank(int rank, int ranks) const { return rank_ == rank && ranks_ == ranks; }
   /// How many of `couples` this rank computes (all of them until divided).
   std::size_t own_count(const std::vector<Couple>& couples) const {
     if (!divided()) return couples.size();

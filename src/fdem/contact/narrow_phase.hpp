@@ -54,7 +54,10 @@ class NarrowBase {
   /// Under a domain decomposition, this process is rank `rank` of `ranks`:
   /// from the first candidate list of kCouplesDividedMin couples on, each
   /// run() computes this rank's couples only and exchanges the rest
-  /// (CoupleShare), with the same results. Call before the next run().
+  /// (CoupleShare), with the same results. Call before the next run(); a
+  /// second call for the same rank and ranks (a new split of the nodes,
+  /// solver/rank_balance.hpp) keeps the couples where they are, with
+  /// their joint history.
   virtual void divide_among_ranks(int rank, int ranks) = 0;
   /// Brings every couple's joint history to every rank (laid out for
   /// `couples`, the current list): before a checkpoint. Collective; a no-op
@@ -110,7 +113,7 @@ class NarrowPhase final : public NarrowBase {
                  double* node_force, uint8_t* in_contact, ThreadTeam& team) override;
   const FrictionHistory& history() const override { return history_; }
   void divide_among_ranks(int rank, int ranks) override {
-    share_ = CoupleShare(rank, ranks, d_.size());
+    if (!share_.of_rank(rank, ranks)) share_ = CoupleShare(rank, ranks, d_.size());
   }
   void gather_history(const std::vector<Couple>& couples) override {
     share_.gather_history(couples, history_);

@@ -137,11 +137,12 @@ int status_of(const std::exception& e) {
 
 /// After prepare() on every rank of a domain split: the worst status of the
 /// ranks (collective), and from there on the split.
-int agree_and_split(int status, RunState& r) {
+int agree_and_split(int status, const RunOptions& o, RunState& r) {
   const int worst = max_over_ranks(status);
   if (worst == exit_ok) {
     r.ranks = mpi_ranks();
-    r.sim->enable_domain(mpi_rank(), mpi_ranks());
+    r.sim->enable_domain(mpi_rank(), mpi_ranks(), o.follow_rank_speeds);
+    r.sim->emulate_slowdown(o.rank_slowdown);
   }
   return worst;
 }
@@ -160,7 +161,7 @@ int follow_run(const Case& c, const RunOptions& o, RunState& r) {
   } catch (const std::exception& e) {
     status = status_of(e);
   }
-  if (const int worst = agree_and_split(status, r); worst != exit_ok) return worst;
+  if (const int worst = agree_and_split(status, o, r); worst != exit_ok) return worst;
   if (stop_signal(o) != 0) return exit_interrupted;
   Simulation& sim = *r.sim;
   try {
@@ -264,11 +265,11 @@ int run_case(const Case& c, const RunOptions& o) {
       prepare(c, o, r);
     } catch (const std::exception& e) {
       // Under a domain split the others wait in the agreement on the set-up.
-      if (o.split_over_ranks) agree_and_split(status_of(e), r);
+      if (o.split_over_ranks) agree_and_split(status_of(e), o, r);
       throw;
     }
     if (o.split_over_ranks) {
-      if (const int worst = agree_and_split(exit_ok, r); worst != exit_ok) {
+      if (const int worst = agree_and_split(exit_ok, o, r); worst != exit_ok) {
         std::fprintf(stderr, "fdem: another rank could not set the run up (exit status %d)\n",
                      worst);
         return worst;

@@ -20,6 +20,13 @@ struct RunOptions {
   /// (Simulation::enable_domain). Every rank calls run_case; rank 0 writes the
   /// output folder, the others compute their share and write nothing.
   bool split_over_ranks = false;
+  /// With split_over_ranks: the parts move between the ranks to follow
+  /// their measured speeds (fdem run --balance speed, the default;
+  /// solver/rank_balance.hpp), or stay split by element count.
+  bool follow_rank_speeds = true;
+  /// With split_over_ranks: this rank's element pass made this many times
+  /// as long (FDEM_RANK_SLOWDOWN, docs/cluster.md), 1 for none.
+  double rank_slowdown = 1;
 };
 
 /// The checkpoint of an output folder: `output_dir`/checkpoint.bin.

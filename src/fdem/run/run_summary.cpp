@@ -232,8 +232,10 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
     const DomainSplit& d = sim.domain();
     std::size_t computed = 0, received = 0;
     int peers = 0;
+    std::vector<std::size_t> owned;
     for (int q = 0; q < d.ranks; ++q) {
       const RankLoad& load = d.loads[std::size_t(q)];
+      owned.push_back(load.owned_elements);
       computed = std::max(computed, load.computed_elements);
       received = std::max(received, received_bytes_per_step(d, sim.rank_values(), q));
       peers = std::max(peers, load.peers);
@@ -246,7 +248,11 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
         {"max_computed_over_mean_elements", double(computed) / mean},
         {"max_received_bytes_per_step", received},
         {"max_peers", peers},
-        {"contact_divided", sim.contact() != nullptr && sim.contact()->divided_among_ranks()}};
+        {"contact_divided", sim.contact() != nullptr && sim.contact()->divided_among_ranks()},
+        {"balance", sim.follows_rank_speeds() ? "speed" : "count"},
+        {"balance_moves", sim.balance_moves()},
+        {"balance_s", sim.balance_seconds()},
+        {"owned_elements", owned}};
   }
   const CheckpointLog& k = r.checkpoints;
   j["checkpoint"] = {{"file", "checkpoint.bin"},

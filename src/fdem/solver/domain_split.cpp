@@ -58,23 +58,62 @@ void unpack(const std::vector<int32_t>& nodes, const double* in, NodalState& s) 
 
 }  // namespace
 
+std::vector<std::size_t> owned_element_counts(const ElementSet& set,
+                                              const std::vector<int>& part_owner, int ranks) {
+  std::vector<std::size_t> owned(std::size_t(ranks), 0);
+  for (std::size_t p = 0; p < part_owner.size(); ++p)
+    owned[std::size_t(part_owner[p])] += set.part_begin[p + 1] - set.part_begin[p];
+  return owned;
+}
+
+std::vector<int> part_owners_by_speed(const ElementSet& set, const std::vector<double>& speeds) {
+  const int ranks = int(speeds.size());
+  const std::size_t parts = set.part_count();
+  double total = 0;
+  for (const double s : speeds) total += s;
+  // Rank r's band ends where the speeds of ranks 0..r reach their share of
+  // the elements; a part goes to the band that holds its middle.
+  std::vector<double> band_end(speeds.size());
+  double before = 0;
+  for (std::size_t r = 0; r < speeds.size(); ++r) {
+    before += speeds[r];
+    band_end[r] = double(set.size()) * before / total;
+  }
+  std::vector<int> owner(parts);
+  int r = 0;
+  for (std::size_t p = 0; p < parts; ++p) {
+    const double middle = 0.5 * double(set.part_begin[p] + set.part_begin[p + 1]);
+    while (r < ranks - 1 && middle >= band_end[std::size_t(r)]) ++r;
+    owner[p] = r;
+  }
+  if (long(parts) < ranks) return owner;
+  // At least one part each: no rank skipped, and enough parts left after
+  // each for the ranks above it.
+  for (std::size_t p = 0; p < parts; ++p) {
+    const int lowest = std::max(0, ranks - int(parts - p));
+    if (p == 0) {
+      owner[p] = 0;
+      continue;
+    }
+    owner[p] = std::clamp(std::max(owner[p], lowest), owner[p - 1], owner[p - 1] + 1);
+  }
+  return owner;
+}
+
 DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
-                         const SharedNodes& shared) {
+                         const SharedNodes& shared, std::vector<int> part_owner) {
   DomainSplit d;
   d.rank = rank;
   d.ranks = ranks;
   d.node_block = node_block;
   const long parts = long(set.part_count());
   const std::size_t elements = set.size();
-  d.part_owner = part_owners(set, ranks);
+  d.part_owner = part_owner.empty() ? part_owners(set, ranks) : std::move(part_owner);
   std::vector<long> part_of(elements);
-  std::vector<std::size_t> owned_elements(std::size_t(ranks), 0);
-  for (long p = 0; p < parts; ++p) {
+  for (long p = 0; p < parts; ++p)
     for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1]; ++k)
       part_of[k] = p;
-    owned_elements[std::size_t(d.part_owner[std::size_t(p)])] +=
-        set.part_begin[std::size_t(p) + 1] - set.part_begin[std::size_t(p)];
-  }
+  const std::vector<std::size_t> owned_elements = owned_element_counts(set, d.part_owner, ranks);
   d.node_owner = node_owners(set, part_of, d.part_owner, node_block);
   d.owned_nodes.assign(std::size_t(ranks), {});
   for (std::size_t n = 0; n < set.nodes; ++n)
@@ -111,7 +150,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
         if (d.node_owner[n] != r) ghost[n] = 1;
     }
     RankLoad& load = d.loads.emplace_back();
-    load.computed_elements = owned_elements[std::size_t(r)];
+    load.owned_elements = owned_elements[std::size_t(r)];
+    load.computed_elements = load.owned_elements;
     for (std::size_t g = 0; g < groups; ++g) {
       if (!ghost_group[g]) continue;
       load.computed_elements += std::min(8 * g + 8, elements) - 8 * g;

@@ -67,6 +67,7 @@ struct SharedNodes {
 /// What one rank of a split computes and receives each step.
 struct RankLoad {
   bool operator==(const RankLoad&) const = default;
+  std::size_t owned_elements = 0;     ///< its parts' elements
   std::size_t computed_elements = 0;  ///< its parts' elements and its ghost runs'
   std::size_t received_nodes = 0;     ///< halo and others' shared nodes it receives (4 doubles each)
   int peers = 0;                      ///< ranks it exchanges halo messages with
@@ -116,9 +117,21 @@ struct DomainSplit {
 
 /// The split of `set` (nodes in blocks of `node_block`) among `ranks` ranks,
 /// as rank `rank` sees it, with the nodes `shared` to every rank: every rank
-/// computes the same split from the same arguments.
+/// computes the same split from the same arguments. `part_owner` gives
+/// each part's rank (ascending with the part, as part_owners_by_speed
+/// makes them); empty: balanced by element count.
 DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
-                         const SharedNodes& shared = {});
+                         const SharedNodes& shared = {}, std::vector<int> part_owner = {});
+
+/// The elements of each rank's parts, given each part's rank.
+std::vector<std::size_t> owned_element_counts(const ElementSet& set,
+                                              const std::vector<int>& part_owner, int ranks);
+
+/// Parts to ranks in proportion to `speeds` (one per rank, elements a
+/// second, all > 0): R bands of element counts proportional to the speeds,
+/// cut on part boundaries, each rank at least one part while there are as
+/// many parts as ranks (solver/rank_balance.hpp).
+std::vector<int> part_owners_by_speed(const ElementSet& set, const std::vector<double>& speeds);
 
 /// Values of a step each entry of which one rank computes (the element
 /// parts' sums, the forces at the prescribed dofs of its nodes, rank 0's

@@ -38,6 +38,14 @@ void ForceScheduler::run(const StepContext& step, NodalState& state, PhaseTimes&
     nodal_[i]->add_time(seconds_[i], phases);
     if (alongside) bulk -= seconds_[i];
   }
+  if (slowdown_ > 1) {
+    const auto wait_start = Clock::now();
+    const double wait = (slowdown_ - 1) * bulk;
+    while (seconds_since(wait_start) < wait) {
+    }
+    bulk += seconds_since(wait_start);
+  }
+  bulk_seconds_ = bulk;
   bulk_.add_time(bulk, phases);
 }
 

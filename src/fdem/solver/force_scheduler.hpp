@@ -25,10 +25,22 @@ class ForceScheduler {
   /// Every term's f^n for `state`.
   void run(const StepContext& step, NodalState& state, PhaseTimes& phases);
 
+  /// The bulk term's time in the last run() [s] (the elements phase's
+  /// share of it), what the ranks' balance measures (rank_balance.hpp).
+  double bulk_seconds() const { return bulk_seconds_; }
+
+  /// Makes the bulk term's pass take `factor` (>= 1) times as long, by a
+  /// busy wait after it that counts as its time: a slower processor
+  /// emulated, for the tests and benchmarks of the ranks' balance
+  /// (FDEM_RANK_SLOWDOWN, docs/cluster.md).
+  void emulate_slowdown(double factor) { slowdown_ = factor; }
+
  private:
   BulkForceTerm& bulk_;
   std::vector<ForceTerm*> nodal_;
   std::vector<double> seconds_;  ///< each nodal term's time in the current step [s]
+  double bulk_seconds_ = 0;
+  double slowdown_ = 1;
 };
 
 }  // namespace fdem

@@ -188,26 +188,41 @@ void Simulation::step() {
   // 7. u^{n+1} becomes the displacement.
   std::swap(state_.u, state_.u_next);
   ++step_;
+
+  // 8. Under a domain split, the parts may move to follow the ranks'
+  // speeds (every rank alike, from the same timings).
+  if (domain_.active() && follows_rank_speeds()) {
+    follow_rank_speeds();
+    lap(clock, phases_.integration);
+  }
 }
 
 void Simulation::run() {
   while (step_ < total_steps_) step();
 }
 
-void Simulation::enable_domain(int rank, int ranks) {
-  SharedNodes shared;
-  for (const auto& term : nodal_) term->read_nodes(shared.nodes, shared.every);
-  for (const StepObserver* o : observers_) o->watched_nodes(shared.nodes, shared.every);
-  std::sort(shared.nodes.begin(), shared.nodes.end());
-  shared.nodes.erase(std::unique(shared.nodes.begin(), shared.nodes.end()), shared.nodes.end());
-  domain_ = split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared);
+void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
+  shared_ = {};
+  for (const auto& term : nodal_) term->read_nodes(shared_.nodes, shared_.every);
+  for (const StepObserver* o : observers_) o->watched_nodes(shared_.nodes, shared_.every);
+  std::sort(shared_.nodes.begin(), shared_.nodes.end());
+  shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
+  balance_ = follow_speeds ? RankBalance(ranks) : RankBalance();
+  apply_split(split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared_));
+  if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
+}
+
+void Simulation::apply_split(DomainSplit split) {
+  domain_ = std::move(split);
+  const int ranks = domain_.ranks;
   bulk_->set_domain(&domain_);
   leapfrog_.set_domain(&domain_);
   for (const auto& term : nodal_) term->set_domain(domain_);
   // The entries of the ranks' values: the bulk term's part sums (3 per
   // part), the forces at the prescribed dofs, the blocks' mass-damping
-  // losses (none without), the nodal terms' own, the run's wishes, rank
-  // 0's wish for every node.
+  // losses (none without), the nodal terms' own, the run's wishes, each
+  // rank's element-pass seconds and last move (the balance), rank 0's
+  // wish for every node.
   std::vector<int> owner;
   for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
   for (const int32_t d : prescribed_->dofs())
@@ -215,7 +230,7 @@ void Simulation::enable_domain(int rank, int ranks) {
   for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
     owner.push_back(domain_.node_owner[b * std::size_t(Leapfrog::kNodeBlock)]);
   // Then each nodal term's values (ForceTerm::values_per_rank), rank by
-  // rank, and each rank's run wish (set_run_wish).
+  // rank, each rank's run wish (set_run_wish) and its timings.
   term_values_.clear();
   for (const auto& term : nodal_) {
     const std::size_t k = term->values_per_rank();
@@ -224,9 +239,32 @@ void Simulation::enable_domain(int rank, int ranks) {
   }
   wish_values_ = owner.size();
   for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), 2, r);
+  timing_values_ = owner.size();
+  for (int r = 0; r < ranks; ++r) owner.insert(owner.end(), 2, r);
   owner.push_back(0);
   rank_values_ = fdem::rank_values(domain_, owner);
-  if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
+}
+
+void Simulation::follow_rank_speeds() {
+  const std::vector<double>& values = rank_values_.values;
+  std::vector<double> seconds(std::size_t(domain_.ranks));
+  double move_seconds = 0;
+  for (std::size_t r = 0; r < seconds.size(); ++r) {
+    seconds[r] = values[timing_values_ + 2 * r];
+    move_seconds = std::max(move_seconds, values[timing_values_ + 2 * r + 1]);
+  }
+  balance_.observe(seconds, domain_);
+  if (step_ % kBalanceEvery != 0) return;
+  const ElementSet& set = *bulk_->corners().set;
+  std::vector<int> owner = balance_.proposal(set, domain_, move_seconds, total_steps_ - step_);
+  if (owner.empty()) return;
+  const auto start = Clock::now();
+  gather_nodes();
+  apply_split(split_domain(set, domain_.rank, domain_.ranks, Leapfrog::kNodeBlock, shared_,
+                           std::move(owner)));
+  move_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
+  ++balance_moves_;
+  balance_seconds_ += move_seconds_;
 }
 
 void Simulation::gather_state() {
@@ -275,6 +313,8 @@ bool Simulation::halo_forward() {
   double* const wishes = values.data() + wish_values_;
   wishes[2 * domain_.rank] = double(run_wish_.signal);
   wishes[2 * domain_.rank + 1] = run_wish_.checkpoint ? 1.0 : 0.0;
+  values[timing_values_ + 2 * std::size_t(domain_.rank)] = scheduler_.bulk_seconds();
+  values[timing_values_ + 2 * std::size_t(domain_.rank) + 1] = move_seconds_;
   values.back() = wanted ? 1.0 : 0.0;
   exchange_after_kick(domain_, state_, rank_values_, halo_buffer_);
   agreed_wish_ = {};

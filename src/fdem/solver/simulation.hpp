@@ -19,6 +19,7 @@
 #include "fdem/solver/leapfrog.hpp"
 #include "fdem/solver/nodal_state.hpp"
 #include "fdem/solver/phase_times.hpp"
+#include "fdem/solver/rank_balance.hpp"
 #include "fdem/solver/stable_step.hpp"
 #include "fdem/solver/static_relaxation.hpp"
 #include "fdem/solver/time_step.hpp"
@@ -72,7 +73,11 @@ class Simulation {
   ///   5. the energy ledger at t^n;
   ///   6. the observers at t^n (under a domain decomposition, every node
   ///      gathered first when one of them wants every node this step);
-  ///   7. u^{n+1} becomes the displacement.
+  ///   7. u^{n+1} becomes the displacement;
+  ///   8. under a domain decomposition that follows the ranks' speeds,
+  ///      every kBalanceEvery steps, the parts move when that pays
+  ///      (RankBalance::proposal; collective: every node gathered, then
+  ///      the new split).
   /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
   /// displacement and synchronised velocity are known at the same time.
   /// Throws InstabilityError on NaN, an inverted element (after step 2;
@@ -101,8 +106,12 @@ class Simulation {
   /// couples); the observers then run on rank 0 alone (the others drop
   /// theirs). Call between steps, after
   /// relax_prestress and add_observer, with the same case on every rank;
-  /// collective: every rank calls it, then steps together.
-  void enable_domain(int rank, int ranks);
+  /// collective: every rank calls it, then steps together. With
+  /// `follow_speeds`, the parts then move between the ranks to follow
+  /// their measured speeds (rank_balance.hpp; step 8), every rank's
+  /// element-pass time riding in the exchange after the kick; without,
+  /// the split stays the one by element count.
+  void enable_domain(int rank, int ranks, bool follow_speeds = false);
   /// Under a domain decomposition, brings every node's u, v and v_prev from
   /// its owner to every rank (gather_every_node), and each nodal term's
   /// state from where it is computed (ForceTerm::gather_state), so that
@@ -114,6 +123,15 @@ class Simulation {
   const DomainSplit& domain() const { return domain_; }
   /// The values that ride in the exchange after the kick under the split.
   const RankValues& rank_values() const { return rank_values_; }
+  /// Whether the split follows the ranks' speeds (enable_domain).
+  bool follows_rank_speeds() const { return balance_.costs().size() > 1; }
+  /// Times the parts moved to follow the ranks' speeds, and this rank's
+  /// wall time in those moves [s] (counted in the integration phase).
+  std::size_t balance_moves() const { return balance_moves_; }
+  double balance_seconds() const { return balance_seconds_; }
+  /// Makes this rank's element pass take `factor` times as long
+  /// (ForceScheduler::emulate_slowdown): for tests and benchmarks.
+  void emulate_slowdown(double factor) { scheduler_.emulate_slowdown(factor); }
 
   /// What the run around the simulation asks of it after a step: to stop
   /// (the signal, 0 for none) and to gather the state for a checkpoint.
@@ -193,6 +211,13 @@ class Simulation {
 
  private:
   StepContext context() const;
+  /// The split in force from the next step on: the terms told, the ranks'
+  /// values laid out for it.
+  void apply_split(DomainSplit split);
+  /// Step 8: the ranks' element-pass times of the step into the balance,
+  /// and every kBalanceEvery steps the move it proposes, if any.
+  /// Collective.
+  void follow_rank_speeds();
   /// Under a domain decomposition, every node's u, v and v_prev from its
   /// owner to every rank (gather_every_node), the terms' state left where
   /// it is: for the steps that read every node (field snapshots, the
@@ -246,6 +271,14 @@ class Simulation {
   /// each rank has.
   std::vector<std::pair<std::size_t, std::size_t>> term_values_;
   std::size_t wish_values_ = 0;  ///< where the ranks' run wishes start in rank_values_, 2 each
+  /// Where the ranks' timings start in rank_values_: the element pass's
+  /// seconds of the step and the last move's, 2 each.
+  std::size_t timing_values_ = 0;
+  SharedNodes shared_;          ///< the nodes every rank receives (enable_domain)
+  RankBalance balance_;         ///< one cost per rank when following their speeds; none else
+  double move_seconds_ = 0;     ///< this rank's last move of the parts [s]
+  std::size_t balance_moves_ = 0;
+  double balance_seconds_ = 0;
   RunWish run_wish_, agreed_wish_;
   std::vector<int32_t> loaded_dofs_;      ///< the dofs the nodal terms add to, sorted
   bool every_dof_loaded_ = false;         ///< some nodal term loads every dof (gravity)

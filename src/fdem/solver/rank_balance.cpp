@@ -1,0 +1,38 @@
+#include "fdem/solver/rank_balance.hpp"
+
+#include <algorithm>
+
+#include "fdem/core/work_split.hpp"
+
+namespace fdem {
+
+void RankBalance::observe(const std::vector<double>& seconds, const DomainSplit& split) {
+  for (std::size_t r = 0; r < cost_.size(); ++r) {
+    const std::size_t elements = split.loads[r].computed_elements;
+    if (elements == 0 || !(seconds[r] > 0)) continue;
+    cost_[r] = smoothed_cost(cost_[r], seconds[r] / double(elements));
+  }
+}
+
+double RankBalance::slowest(const ElementSet& set, const std::vector<int>& part_owner) const {
+  const std::vector<std::size_t> owned = owned_element_counts(set, part_owner, int(cost_.size()));
+  double worst = 0;
+  for (std::size_t r = 0; r < cost_.size(); ++r)
+    worst = std::max(worst, cost_[r] * double(owned[r]));
+  return worst;
+}
+
+std::vector<int> RankBalance::proposal(const ElementSet& set, const DomainSplit& split,
+                                       double move_seconds, std::size_t steps_left) const {
+  if (cost_.size() < 2 || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
+  std::vector<double> speeds;
+  for (const double c : cost_) speeds.push_back(1.0 / c);
+  std::vector<int> owner = part_owners_by_speed(set, speeds);
+  if (owner == split.part_owner) return {};
+  const double now = slowest(set, split.part_owner);
+  const double saved = now - slowest(set, owner);
+  if (saved < kBalanceMinGain * now || saved * double(steps_left) <= 2.0 * move_seconds) return {};
+  return owner;
+}
+
+}  // namespace fdem

@@ -1,0 +1,91 @@
+// RankBalance (solver/rank_balance.hpp): the ranks' split moved to follow
+// their measured speeds, decided from timings alone, so that every rank,
+// fed the same numbers, decides alike. That the moves leave the results
+// bit for bit those of one process is checked end to end by
+// Mpi.balance_follows_speed (tests/mpi/mpi_checks.sh).
+#include <gtest/gtest.h>
+
+#include "fdem/solver/domain_split.hpp"
+#include "fdem/solver/rank_balance.hpp"
+#include "fdem/solver/element_set.hpp"
+#include "support/structured_mesh.hpp"
+
+namespace fdem {
+namespace {
+
+constexpr long kNodeBlock = 64;
+
+/// A 20 x 40 plate of 1600 triangles in 16 parts, in row order.
+ElementSet plate() { return make_element_set(test::structured_rectangle(1.0, 2.0, 20, 40), 16); }
+
+/// Each rank's seconds of one element pass under `split` at `per_element`
+/// seconds per computed element.
+std::vector<double> pass_seconds(const DomainSplit& split, const std::vector<double>& per_element) {
+  std::vector<double> s;
+  for (std::size_t r = 0; r < per_element.size(); ++r)
+    s.push_back(per_element[r] * double(split.loads[r].computed_elements));
+  return s;
+}
+
+// Rank 1 twice as slow: the move gives it about a third of the elements;
+// measured again at the same speeds on the new split, no further move.
+TEST(RankBalance, ASlowerRankGivesPartsAway) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2);
+  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty()) << "nothing measured yet";
+  const std::vector<double> cost = {1e-9, 2e-9};
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
+  const std::vector<int> owner = balance.proposal(set, even, 0, 1000);
+  ASSERT_FALSE(owner.empty());
+  const std::vector<std::size_t> owned = owned_element_counts(set, owner, 2);
+  EXPECT_NEAR(double(owned[1]) / double(set.size()), 1.0 / 3.0, 1.0 / 16.0);
+  const DomainSplit moved = split_domain(set, 0, 2, kNodeBlock, {}, owner);
+  for (int i = 0; i < 20; ++i) balance.observe(pass_seconds(moved, cost), moved);
+  EXPECT_TRUE(balance.proposal(set, moved, 0, 1000).empty());
+}
+
+// Ranks 1% apart: timing noise moves nothing. 20% apart: the speeds'
+// split moves a part of the 16 (1/8 of a rank's share on 2 ranks), and
+// the slowest rank's pass gets 6% shorter, past kBalanceMinGain.
+TEST(RankBalance, NoiseMovesNothing) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2);
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1.01e-9}), even);
+  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty());
+  RankBalance slower(2);
+  for (int i = 0; i < 10; ++i) slower.observe(pass_seconds(even, {1e-9, 1.2e-9}), even);
+  EXPECT_FALSE(slower.proposal(set, even, 0, 1000).empty());
+}
+
+// A move pays only if the time it saves on the slowest rank over the steps
+// left is more than twice what the last move took.
+TEST(RankBalance, AMoveMustPayForItself) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2);
+  const std::vector<double> cost = {1e-9, 2e-9};
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
+  // Slowest now: rank 1, 800 elements at 2 ns: 1.6 us a step; balanced
+  // about 1.07 us: about 0.5 us a step saved.
+  EXPECT_FALSE(balance.proposal(set, even, 1e-4, 1000).empty());   // 0.5 ms saved > 0.2 ms
+  EXPECT_TRUE(balance.proposal(set, even, 1e-3, 1000).empty());    // not > 2 ms
+  EXPECT_TRUE(balance.proposal(set, even, 1e-4, 100).empty());     // 50 us saved
+  EXPECT_TRUE(balance.proposal(set, even, 0, 0).empty());          // no step left
+}
+
+// One interrupted pass (a time 30 times the usual) moves a rank's smoothed
+// cost by at most an eighth of a factor of two: no move follows it.
+TEST(RankBalance, OneSlowPassMovesNothing) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2);
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1e-9}), even);
+  balance.observe(pass_seconds(even, {1e-9, 30e-9}), even);
+  EXPECT_LE(balance.costs()[1], 1e-9 * (1 + 1.0 / 8.0) * (1 + 1e-12));
+  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty());
+}
+
+}  // namespace
+}  // namespace fdem
