@@ -46,7 +46,8 @@ set_tests_properties(VtkReader.SnapshotAndMeshFiles PROPERTIES SKIP_RETURN_CODE 
 # them from running beside the other tests on a small machine.
 if(FDEM_MPI)
   foreach(check run_horizontal run_inclined resume_across_ranks sigterm_on_a_rank
-                error_on_one_rank sweep every_term_across_ranks contact_divided)
+                error_on_one_rank sweep every_term_across_ranks contact_divided
+                balance_follows_speed)
     add_test(NAME Mpi.${check}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_checks.sh $<TARGET_FILE:fdem>
                      ${FDEM_MPIEXEC} ${check})

@@ -3,7 +3,7 @@
 #   tests/mpi/mpi_checks.sh FDEM MPIRUN CHECK
 # CHECK is one of run_horizontal, run_inclined, resume_across_ranks,
 # sigterm_on_a_rank, error_on_one_rank, sweep, every_term_across_ranks,
-# contact_divided. Each
+# contact_divided, balance_follows_speed. Each
 # compares what mpirun -np 2 and -np 3 (--oversubscribe: more ranks than this
 # machine's cores; run_horizontal also 9, past kDirectRanks) write with
 # what fdem writes without mpirun, byte for byte but for timings and
@@ -182,6 +182,51 @@ sweep)
   "$FDEM" sweep "$SWEEP" -o "$WORK/whole" --threads 1 --set time.duration=1.5e-4 2>/dev/null ||
     fail "serial long sweep"
   same "$WORK/whole" "$WORK/killed"
+  ;;
+balance_follows_speed)
+  # A slower rank emulated (FDEM_RANK_SLOWDOWN: its element pass made that
+  # many times as long, by a busy wait it measures): every 64 steps the
+  # ranks look at their timings and the parts move away from the slow rank
+  # when that pays (solver/rank_balance.hpp), every node gathered first;
+  # the outputs stay one process's, byte for byte.
+  owned() { /usr/bin/python3 -c '
+import json, sys
+p = json.load(open(sys.argv[1]))["parallel"]
+print(p["balance"], p["balance_moves"], *p["owned_elements"])' "$WORK/$1/summary.json"; }
+  CRACK=(--set "geometry.cracks.0.center=[4e-3, 3.6e-3]")
+  serial one "${CRACK[@]}"
+  FDEM_RANK_SLOWDOWN=1:3 ranks 2 two "${CRACK[@]}" || fail "2 ranks: exit $?"
+  FDEM_RANK_SLOWDOWN=0:3,2:2 ranks 3 three "${CRACK[@]}" || fail "3 ranks: exit $?"
+  same "$WORK/one" "$WORK/two"; same "$WORK/one" "$WORK/three"
+  read -r how moves e0 e1 <<<"$(owned two)"
+  [ "$how" = speed ] && [ "$moves" -ge 1 ] && [ "$e1" -lt "$e0" ] ||
+    fail "2 ranks, rank 1 slow: $how, $moves moves, owned $e0 $e1"
+  read -r how moves e0 e1 e2 <<<"$(owned three)"
+  [ "$moves" -ge 1 ] && [ "$e0" -lt "$e1" ] && [ "$e2" -lt "$e1" ] ||
+    fail "3 ranks, ranks 0 and 2 slow: $moves moves, owned $e0 $e1 $e2"
+  # --balance count keeps the split by element count.
+  FDEM_RANK_SLOWDOWN=1:3 ranks 2 count "${CRACK[@]}" --balance count || fail "count: exit $?"
+  same "$WORK/one" "$WORK/count"
+  [ "$(owned count | cut -d' ' -f1-2)" = "count 0" ] || fail "--balance count: $(owned count)"
+  # The couples divided too: the nodes change hands, the couples stay.
+  MANY=$ROOT/tests/cases/many_couples.toml
+  "$FDEM" run "$MANY" -o "$WORK/many1" --threads 1 --quiet 2>/dev/null || fail "many serial"
+  FDEM_RANK_SLOWDOWN=0:3 "$MPIRUN" -np 2 "$FDEM" run "$MANY" -o "$WORK/many2" --threads 1 \
+    --quiet 2>/dev/null || fail "many on 2 ranks: exit $?"
+  same "$WORK/many1" "$WORK/many2"
+  grep -q '"contact_divided": true' "$WORK/many2/summary.json" || fail "the couples were not divided"
+  [ "$(owned many2 | cut -d' ' -f2)" -ge 1 ] || fail "many on 2 ranks: $(owned many2)"
+  # Moved, stopped by SIGTERM and resumed on 3 ranks with another slow
+  # rank: the uninterrupted serial run's outputs.
+  export FDEM_RANK_SLOWDOWN=0:3
+  stopped_then_resumed last
+  # A text that is not RANK:FACTOR: exit 2, the variable named once.
+  for bad in 1 1:0.5 x:2 1:2,; do
+    FDEM_RANK_SLOWDOWN=$bad "$MPIRUN" -np 2 "$FDEM" run "$CASE" -o "$WORK/bad" "${FINE[@]}" \
+      2>"$WORK/bad.err"
+    status=$?; [ $status = 2 ] || fail "FDEM_RANK_SLOWDOWN=$bad: exit $status, not 2"
+    [ "$(grep -c 'FDEM_RANK_SLOWDOWN' "$WORK/bad.err")" = 1 ] || fail "$bad: $(cat "$WORK/bad.err")"
+  done
   ;;
 contact_divided)
   # More couples than kCouplesDividedMin: each rank computes its run of the

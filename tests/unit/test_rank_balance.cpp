@@ -33,16 +33,18 @@ TEST(RankBalance, ASlowerRankGivesPartsAway) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
   RankBalance balance(2);
-  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty()) << "nothing measured yet";
+  EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty()) << "nothing measured yet";
+  EXPECT_TRUE(balance.active());
+  EXPECT_FALSE(RankBalance().active());
   const std::vector<double> cost = {1e-9, 2e-9};
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
-  const std::vector<int> owner = balance.proposal(set, even, 0, 1000);
+  const std::vector<int> owner = balance.look(set, even, 0, 0, 1000);
   ASSERT_FALSE(owner.empty());
   const std::vector<std::size_t> owned = owned_element_counts(set, owner, 2);
   EXPECT_NEAR(double(owned[1]) / double(set.size()), 1.0 / 3.0, 1.0 / 16.0);
   const DomainSplit moved = split_domain(set, 0, 2, kNodeBlock, {}, owner);
   for (int i = 0; i < 20; ++i) balance.observe(pass_seconds(moved, cost), moved);
-  EXPECT_TRUE(balance.proposal(set, moved, 0, 1000).empty());
+  EXPECT_TRUE(balance.look(set, moved, 0, 0, 1000).empty());
 }
 
 // Ranks 1% apart: timing noise moves nothing. 20% apart: the speeds'
@@ -53,10 +55,10 @@ TEST(RankBalance, NoiseMovesNothing) {
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
   RankBalance balance(2);
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1.01e-9}), even);
-  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty());
+  EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty());
   RankBalance slower(2);
   for (int i = 0; i < 10; ++i) slower.observe(pass_seconds(even, {1e-9, 1.2e-9}), even);
-  EXPECT_FALSE(slower.proposal(set, even, 0, 1000).empty());
+  EXPECT_FALSE(slower.look(set, even, 0, 0, 1000).empty());
 }
 
 // A move pays only if the time it saves on the slowest rank over the steps
@@ -69,22 +71,59 @@ TEST(RankBalance, AMoveMustPayForItself) {
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
   // Slowest now: rank 1, 800 elements at 2 ns: 1.6 us a step; balanced
   // about 1.07 us: about 0.5 us a step saved.
-  EXPECT_FALSE(balance.proposal(set, even, 1e-4, 1000).empty());   // 0.5 ms saved > 0.2 ms
-  EXPECT_TRUE(balance.proposal(set, even, 1e-3, 1000).empty());    // not > 2 ms
-  EXPECT_TRUE(balance.proposal(set, even, 1e-4, 100).empty());     // 50 us saved
-  EXPECT_TRUE(balance.proposal(set, even, 0, 0).empty());          // no step left
+  EXPECT_FALSE(balance.look(set, even, 1e-4, 0, 1000).empty());   // 0.5 ms saved > 0.2 ms
+  EXPECT_TRUE(balance.look(set, even, 1e-3, 0, 1000).empty());    // not > 2 ms
+  EXPECT_TRUE(balance.look(set, even, 1e-4, 0, 100).empty());     // 50 us saved
+  EXPECT_TRUE(balance.look(set, even, 0, 0, 0).empty());          // no step left
 }
 
-// One interrupted pass (a time 30 times the usual) moves a rank's smoothed
-// cost by at most an eighth of a factor of two: no move follows it.
+// The cost at a look is the median since the last: one interrupted pass
+// (30 times the usual) moves nothing, and a rank whose every pass since
+// got slower is measured anew.
 TEST(RankBalance, OneSlowPassMovesNothing) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
   RankBalance balance(2);
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1e-9}), even);
   balance.observe(pass_seconds(even, {1e-9, 30e-9}), even);
-  EXPECT_LE(balance.costs()[1], 1e-9 * (1 + 1.0 / 8.0) * (1 + 1e-12));
-  EXPECT_TRUE(balance.proposal(set, even, 0, 1000).empty());
+  EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty());
+  EXPECT_DOUBLE_EQ(balance.costs()[1], 1e-9);
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 3e-9}), even);
+  EXPECT_FALSE(balance.look(set, even, 0, 0, 1000).empty());
+  EXPECT_DOUBLE_EQ(balance.costs()[1], 3e-9);
+}
+
+// The wait between looks: kBalanceEvery steps, doubled after each look
+// that moves the parts, halved after each that does not.
+TEST(RankBalance, MovesBackAndForthGrowRare) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  const DomainSplit moved = split_domain(set, 0, 2, kNodeBlock, {},
+                                         part_owners_by_speed(set, {2.0, 1.0}));
+  RankBalance balance(2);
+  EXPECT_FALSE(balance.due(kBalanceEvery - 1));
+  EXPECT_TRUE(balance.due(kBalanceEvery));
+  // Costs that favour the other split at each look: a move each time.
+  std::size_t steps = kBalanceEvery;
+  std::vector<std::size_t> waits;
+  for (int i = 0; i < 4; ++i) {
+    const DomainSplit& now = i % 2 == 0 ? even : moved;
+    const std::vector<double> cost = i % 2 == 0 ? std::vector<double>{1e-9, 2e-9}
+                                                : std::vector<double>{1e-9, 0.5e-9};
+    balance.observe(pass_seconds(now, cost), now);
+    ASSERT_FALSE(balance.look(set, now, 0, steps, 1000000).empty()) << "look " << i;
+    std::size_t next = steps;
+    while (!balance.due(next)) ++next;
+    waits.push_back(next - steps);
+    steps = next;
+  }
+  EXPECT_EQ(waits, (std::vector<std::size_t>{2 * kBalanceEvery, 4 * kBalanceEvery,
+                                             8 * kBalanceEvery, 16 * kBalanceEvery}));
+  // A look without a move halves the wait.
+  balance.observe(pass_seconds(even, {1e-9, 1e-9}), even);
+  EXPECT_TRUE(balance.look(set, even, 0, steps, 1000000).empty());
+  EXPECT_TRUE(balance.due(steps + 8 * kBalanceEvery));
+  EXPECT_FALSE(balance.due(steps + 8 * kBalanceEvery - 1));
 }
 
 }  // namespace

@@ -13,11 +13,6 @@ constexpr double kSmoothing = 1.0 / 8.0;
 
 }  // namespace
 
-double smoothed_cost(double smoothed, double measured) {
-  if (smoothed == 0) return measured;
-  return smoothed + kSmoothing * (std::clamp(measured, 0.5 * smoothed, 2.0 * smoothed) - smoothed);
-}
-
 void WorkSplit::split_among(int members) {
   if (int(seconds_.size()) == members) return;
   begin_.resize(std::size_t(members) + 1);
@@ -31,7 +26,15 @@ void WorkSplit::rebalance(const std::vector<double>& seconds) {
   for (int m = 0; m < members; ++m) {
     const long n = begin_[m + 1] - begin_[m];
     if (n == 0 || !(seconds[m] > 0)) continue;
-    cost_[m] = smoothed_cost(cost_[m], seconds[m] / double(n));
+    double cost = seconds[m] / double(n);
+    if (cost_[m] == 0) {
+      cost_[m] = cost;
+      continue;
+    }
+    // One interrupted pass (a host tick, a page fault) moves the cost by
+    // at most a factor of two before smoothing.
+    cost = std::clamp(cost, 0.5 * cost_[m], 2.0 * cost_[m]);
+    cost_[m] += kSmoothing * (cost - cost_[m]);
   }
   if (std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return;
 

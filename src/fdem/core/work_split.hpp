@@ -8,14 +8,6 @@
 
 namespace fdem {
 
-/// A member's smoothed seconds per unit of work after one more
-/// measurement `measured` (0 for `smoothed`: none yet, the measurement
-/// itself): about the last 8 measurements count, and one interrupted pass
-/// (a host tick, a page fault) moves it by at most a factor of two before
-/// smoothing. WorkSplit's, and the ranks' of a domain split
-/// (solver/rank_balance.hpp).
-double smoothed_cost(double smoothed, double measured);
-
 /// Splits `units` units of work (element parts, blocks of nodes) into one
 /// contiguous range per member of a thread team and moves the boundaries,
 /// pass after pass, so that the members finish together. The two cores of

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 
-#include "fdem/core/work_split.hpp"
-
 namespace fdem {
 
 void RankBalance::observe(const std::vector<double>& seconds, const DomainSplit& split) {
-  for (std::size_t r = 0; r < cost_.size(); ++r) {
+  for (std::size_t r = 0; r < samples_.size(); ++r) {
     const std::size_t elements = split.loads[r].computed_elements;
-    if (elements == 0 || !(seconds[r] > 0)) continue;
-    cost_[r] = smoothed_cost(cost_[r], seconds[r] / double(elements));
+    if (elements > 0 && seconds[r] > 0) samples_[r].push_back(seconds[r] / double(elements));
   }
 }
 
@@ -22,9 +19,27 @@ double RankBalance::slowest(const ElementSet& set, const std::vector<int>& part_
   return worst;
 }
 
-std::vector<int> RankBalance::proposal(const ElementSet& set, const DomainSplit& split,
-                                       double move_seconds, std::size_t steps_left) const {
-  if (cost_.size() < 2 || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
+std::vector<int> RankBalance::look(const ElementSet& set, const DomainSplit& split,
+                                   double move_seconds, std::size_t steps,
+                                   std::size_t total_steps) {
+  for (std::size_t r = 0; r < samples_.size(); ++r) {
+    std::vector<double>& s = samples_[r];
+    if (s.empty()) continue;
+    const auto middle = s.begin() + std::ptrdiff_t(s.size() / 2);
+    std::nth_element(s.begin(), middle, s.end());
+    cost_[r] = *middle;
+    s.clear();
+  }
+  std::vector<int> owner =
+      paying_move(set, split, move_seconds, total_steps > steps ? total_steps - steps : 0);
+  wait_ = owner.empty() ? std::max(kBalanceEvery, wait_ / 2) : 2 * wait_;
+  next_look_ = steps + wait_;
+  return owner;
+}
+
+std::vector<int> RankBalance::paying_move(const ElementSet& set, const DomainSplit& split,
+                                          double move_seconds, std::size_t steps_left) const {
+  if (!active() || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
   std::vector<double> speeds;
   for (const double c : cost_) speeds.push_back(1.0 / c);
   std::vector<int> owner = part_owners_by_speed(set, speeds);

@@ -12,6 +12,13 @@
 /// parts can move between ranks at any step: every rank times its element
 /// pass, the times ride in the exchange after the kick, and every rank
 /// makes the same decision from the same numbers.
+///
+/// The cost model is one number per rank, seconds per element: what its
+/// pass does not spend on elements (the loop's own overhead, the nodal
+/// terms it runs alongside) is not modelled, so a rank left with few
+/// elements looks slower than it is, and its share settles a little
+/// below the ideal (a few percent on the 15,000 elements of
+/// tests/cases/many_couples.toml).
 #include <cstddef>
 #include <vector>
 
@@ -19,44 +26,68 @@
 
 namespace fdem {
 
-/// Steps between two looks at the measured speeds; the first after as
-/// many steps, so that each rank's cost is smoothed over several.
+/// The fewest steps between two looks at the measured speeds (each rank's
+/// cost is the median of its costs per element over the steps since the
+/// last look): after a look that moved the parts the wait doubles, after
+/// one that did not it halves again, down to this. Where the costs
+/// themselves depend on the split (on this machine, the fast rank's cost
+/// per element grew by half as its share grew from half to 70% of
+/// tests/cases/many_couples.toml), moves back and forth between
+/// neighbouring splits thus grow rare: at most about log2(steps / 64).
 constexpr std::size_t kBalanceEvery = 64;
 
 /// The least share of a step that a move must save on the slowest rank,
 /// so that timing noise moves no part back and forth.
-constexpr double kBalanceMinGain = 0.02;
+constexpr double kBalanceMinGain = 0.03;
 
-/// Every rank's smoothed cost of its element pass, and the split that
-/// would even them out. Fed the same numbers, every rank holds the same.
+/// Every rank's costs of its element pass since the last look, and the
+/// split that would even them out. Fed the same numbers, every rank holds
+/// the same.
 class RankBalance {
  public:
   RankBalance() = default;
-  explicit RankBalance(int ranks) : cost_(std::size_t(ranks), 0.0) {}
+  explicit RankBalance(int ranks) : samples_(std::size_t(ranks)), cost_(std::size_t(ranks), 0.0) {}
+
+  /// Whether there are ranks to balance (a RankBalance of 2 or more).
+  bool active() const { return cost_.size() > 1; }
 
   /// One step's element-pass seconds of every rank, each over the
   /// elements it computed under `split` (its parts' and its ghost
-  /// elements): each rank's seconds per element, smoothed (smoothed_cost).
+  /// elements): each rank's seconds per element, kept until the next look.
   void observe(const std::vector<double>& seconds, const DomainSplit& split);
 
-  /// The parts' owners that would give each rank elements in proportion to
-  /// its speed (part_owners_by_speed), if the move pays: the slowest
-  /// rank's element pass, predicted from the smoothed costs, gets shorter
-  /// by at least kBalanceMinGain, and the time saved over `steps_left`
-  /// steps is more than twice `move_seconds` (what the last move took on
-  /// the slowest rank; 0 before any). Empty otherwise, or while a rank is
-  /// unmeasured.
-  std::vector<int> proposal(const ElementSet& set, const DomainSplit& split,
-                            double move_seconds, std::size_t steps_left) const;
+  /// Whether `steps` steps done call for a look.
+  bool due(std::size_t steps) const { return steps >= next_look_; }
 
-  /// Each rank's smoothed seconds per element; 0 until measured.
+  /// A look, after `steps` of `total_steps` steps: each rank's cost becomes the median of those observed since
+  /// the last look (a pass interrupted by the host, or the strain energy
+  /// of an energy step, moves no median), and the parts' owners that would
+  /// give each rank elements in proportion to its speed
+  /// (part_owners_by_speed) come back if the move pays: the slowest rank's
+  /// element pass, predicted from the costs, gets shorter by at least
+  /// kBalanceMinGain, and the time saved over the steps left is more than
+  /// twice `move_seconds` (what the last move took on the slowest rank; 0
+  /// before any). Empty otherwise, or while a rank is unmeasured. The
+  /// next look is due kBalanceEvery steps on, or more (see there).
+  std::vector<int> look(const ElementSet& set, const DomainSplit& split, double move_seconds,
+                        std::size_t steps, std::size_t total_steps);
+
+  /// Each rank's seconds per element at the last look; 0 until measured.
   const std::vector<double>& costs() const { return cost_; }
 
  private:
   /// The slowest rank's element pass with the parts of `part_owner` [s].
   double slowest(const ElementSet& set, const std::vector<int>& part_owner) const;
 
+  /// The parts' owners that balance the costs, if moving to them pays
+  /// over `steps_left` steps (look()).
+  std::vector<int> paying_move(const ElementSet& set, const DomainSplit& split,
+                               double move_seconds, std::size_t steps_left) const;
+
+  std::vector<std::vector<double>> samples_;  ///< each rank's costs since the last look
   std::vector<double> cost_;
+  std::size_t wait_ = kBalanceEvery;       ///< steps from one look to the next
+  std::size_t next_look_ = kBalanceEvery;  ///< steps done at the next look
 };
 
 }  // namespace fdem

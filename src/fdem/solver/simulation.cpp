@@ -254,9 +254,9 @@ void Simulation::follow_rank_speeds() {
     move_seconds = std::max(move_seconds, values[timing_values_ + 2 * r + 1]);
   }
   balance_.observe(seconds, domain_);
-  if (step_ % kBalanceEvery != 0) return;
+  if (!balance_.due(step_)) return;
   const ElementSet& set = *bulk_->corners().set;
-  std::vector<int> owner = balance_.proposal(set, domain_, move_seconds, total_steps_ - step_);
+  std::vector<int> owner = balance_.look(set, domain_, move_seconds, step_, total_steps_);
   if (owner.empty()) return;
   const auto start = Clock::now();
   gather_nodes();

@@ -75,8 +75,8 @@ class Simulation {
   ///      gathered first when one of them wants every node this step);
   ///   7. u^{n+1} becomes the displacement;
   ///   8. under a domain decomposition that follows the ranks' speeds,
-  ///      every kBalanceEvery steps, the parts move when that pays
-  ///      (RankBalance::proposal; collective: every node gathered, then
+  ///      every kBalanceEvery steps or more, the parts move when that pays
+  ///      (RankBalance::look; collective: every node gathered, then
   ///      the new split).
   /// Observers see u^n, v^{n-1/2} and v^{n+1/2}: the one instant where
   /// displacement and synchronised velocity are known at the same time.
@@ -124,7 +124,7 @@ class Simulation {
   /// The values that ride in the exchange after the kick under the split.
   const RankValues& rank_values() const { return rank_values_; }
   /// Whether the split follows the ranks' speeds (enable_domain).
-  bool follows_rank_speeds() const { return balance_.costs().size() > 1; }
+  bool follows_rank_speeds() const { return balance_.active(); }
   /// Times the parts moved to follow the ranks' speeds, and this rank's
   /// wall time in those moves [s] (counted in the integration phase).
   std::size_t balance_moves() const { return balance_moves_; }
@@ -215,7 +215,7 @@ class Simulation {
   /// values laid out for it.
   void apply_split(DomainSplit split);
   /// Step 8: the ranks' element-pass times of the step into the balance,
-  /// and every kBalanceEvery steps the move it proposes, if any.
+  /// and at each of its looks (RankBalance::due) the move it makes, if any.
   /// Collective.
   void follow_rank_speeds();
   /// Under a domain decomposition, every node's u, v and v_prev from its
