@@ -316,4 +316,71 @@ void gather_every_node(const DomainSplit& split, NodalState& state,
       }
 }
 
+namespace {
+
+/// The nodes rank `split.rank` holds the serial values of after a step:
+/// its own, those it receives (the halo, the others' shared), its shared.
+std::vector<char> held_nodes(const DomainSplit& split) {
+  std::vector<char> held(split.node_owner.size(), 0);
+  for (const int32_t n : split.owned_nodes[std::size_t(split.rank)]) held[std::size_t(n)] = 1;
+  for (const auto& nodes : split.recv_nodes)
+    for (const int32_t n : nodes) held[std::size_t(n)] = 1;
+  for (const auto& nodes : split.shared_nodes)
+    for (const int32_t n : nodes) held[std::size_t(n)] = 1;
+  return held;
+}
+
+}  // namespace
+
+void bring_nodes_for_split(const DomainSplit& before, const DomainSplit& after, NodalState& state,
+                           std::vector<double>& buffer) {
+  const std::vector<char> had = held_nodes(before), needs = held_nodes(after);
+  std::vector<double> missing;  // node indices, exact as doubles
+  for (std::size_t n = 0; n < needs.size(); ++n)
+    if (needs[n] && !had[n]) missing.push_back(double(n));
+  // Every rank's count, then every rank's list.
+  const auto ranks = std::size_t(after.ranks);
+  std::vector<double> counts(ranks);
+  const double count = double(missing.size());
+  gather_from_ranks({&count, 1}, counts, std::vector<int>(ranks, 1));
+  std::vector<int> lengths;
+  std::size_t total = 0;
+  for (const double c : counts) {
+    lengths.push_back(int(c));
+    total += std::size_t(c);
+  }
+  std::vector<double> asked(total);
+  gather_from_ranks(missing, asked, lengths);
+  // Each asked node once, grouped by its former owner (ascending within):
+  // that owner's piece of the values, 4 doubles a node.
+  std::vector<char> listed(needs.size(), 0);
+  for (const double n : asked) listed[std::size_t(n)] = 1;
+  std::vector<std::vector<int32_t>> by_owner(ranks);
+  for (std::size_t n = 0; n < listed.size(); ++n)
+    if (listed[n]) by_owner[std::size_t(before.node_owner[n])].push_back(int32_t(n));
+  std::vector<int> value_counts;
+  std::size_t values = 0;
+  for (const auto& nodes : by_owner) {
+    value_counts.push_back(int(4 * nodes.size()));
+    values += 4 * nodes.size();
+  }
+  const std::vector<int32_t>& mine = by_owner[std::size_t(before.rank)];
+  buffer.resize(values + 4 * mine.size());
+  double* out = buffer.data() + values;
+  for (const int32_t n : mine)
+    for (const std::vector<double>* field : {&state.u, &state.v}) {
+      *out++ = (*field)[2 * std::size_t(n)];
+      *out++ = (*field)[2 * std::size_t(n) + 1];
+    }
+  gather_from_ranks({buffer.data() + values, 4 * mine.size()}, {buffer.data(), values},
+                    value_counts);
+  const double* in = buffer.data();
+  for (const auto& nodes : by_owner)
+    for (const int32_t n : nodes)
+      for (std::vector<double>* field : {&state.u, &state.v}) {
+        (*field)[2 * std::size_t(n)] = *in++;
+        (*field)[2 * std::size_t(n) + 1] = *in++;
+      }
+}
+
 }  // namespace fdem

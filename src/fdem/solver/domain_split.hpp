@@ -166,4 +166,16 @@ void exchange_after_kick(const DomainSplit& split, NodalState& state, RankValues
 void gather_every_node(const DomainSplit& split, NodalState& state,
                        std::vector<double>& buffer);
 
+/// Between steps, from the split `before` to `after` of the same ranks
+/// (the parts moved: rank_balance.hpp): u and v of each node that `after`
+/// has this rank own or receive and `before` did not (the nodes it held
+/// then: its own, those it received, the shared), from the node's owner in
+/// `before`; v_prev needs nothing, the next kick making it v of the step
+/// before (Leapfrog). Every rank's list of such nodes goes to every rank
+/// (MPI_Allgatherv), then every listed node's values from its former
+/// owner: near the moved parts' edges only, where gather_every_node would
+/// bring every node. Collective.
+void bring_nodes_for_split(const DomainSplit& before, const DomainSplit& after, NodalState& state,
+                           std::vector<double>& buffer);
+
 }  // namespace fdem
