@@ -208,11 +208,15 @@ print(p["balance"], p["balance_moves"], *p["owned_elements"])' "$WORK/$1/summary
   FDEM_RANK_SLOWDOWN=1:3 ranks 2 count "${CRACK[@]}" --balance count || fail "count: exit $?"
   same "$WORK/one" "$WORK/count"
   [ "$(owned count | cut -d' ' -f1-2)" = "count 0" ] || fail "--balance count: $(owned count)"
-  # The couples divided too: the nodes change hands, the couples stay.
-  MANY=$ROOT/tests/cases/many_couples.toml
-  "$FDEM" run "$MANY" -o "$WORK/many1" --threads 1 --quiet 2>/dev/null || fail "many serial"
+  # The couples divided too: the nodes change hands, the couples stay with
+  # their ranks and joint histories (with a skin of 1e-9 m the list is
+  # rebuilt every few steps, so couples cut anew at a move would land on
+  # other ranks than their histories).
+  MANY=$ROOT/tests/cases/many_couples.toml SKIN=(--set contact.skin=1e-9)
+  "$FDEM" run "$MANY" -o "$WORK/many1" --threads 1 --quiet "${SKIN[@]}" 2>/dev/null ||
+    fail "many serial"
   FDEM_RANK_SLOWDOWN=0:3 "$MPIRUN" -np 2 "$FDEM" run "$MANY" -o "$WORK/many2" --threads 1 \
-    --quiet 2>/dev/null || fail "many on 2 ranks: exit $?"
+    --quiet "${SKIN[@]}" 2>/dev/null || fail "many on 2 ranks: exit $?"
   same "$WORK/many1" "$WORK/many2"
   grep -q '"contact_divided": true' "$WORK/many2/summary.json" || fail "the couples were not divided"
   [ "$(owned many2 | cut -d' ' -f2)" -ge 1 ] || fail "many on 2 ranks: $(owned many2)"
