@@ -66,8 +66,8 @@ class RankBalance {
   /// (part_owners_by_speed) come back if the move pays: the slowest rank's
   /// element pass, predicted from the costs, gets shorter by at least
   /// kBalanceMinGain, and the time saved over the steps left is more than
-  /// twice `move_seconds` (what the last move took on the slowest rank; 0
-  /// before any). Empty otherwise, or while a rank is unmeasured. The
+  /// twice `move_seconds` (what the last move took on the slowest rank;
+  /// before any, the first split's time). Empty otherwise, or while a rank is unmeasured. The
   /// next look is due kBalanceEvery steps on, or more (see there).
   std::vector<int> look(const ElementSet& set, const DomainSplit& split, double move_seconds,
                         std::size_t steps, std::size_t total_steps);

@@ -208,7 +208,11 @@ void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
   std::sort(shared_.nodes.begin(), shared_.nodes.end());
   shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
   balance_ = follow_speeds ? RankBalance(ranks) : RankBalance();
+  const auto start = Clock::now();
   apply_split(split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared_));
+  // What a move will cost, before the first: about this split's time (a
+  // move adds only the few nodes it brings).
+  move_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
 }
 

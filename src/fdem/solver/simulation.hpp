@@ -276,7 +276,7 @@ class Simulation {
   std::size_t timing_values_ = 0;
   SharedNodes shared_;          ///< the nodes every rank receives (enable_domain)
   RankBalance balance_;         ///< one cost per rank when following their speeds; none else
-  double move_seconds_ = 0;     ///< this rank's last move of the parts [s]
+  double move_seconds_ = 0;     ///< this rank's last move of the parts, or first split [s]
   std::size_t balance_moves_ = 0;
   double balance_seconds_ = 0;
   RunWish run_wish_, agreed_wish_;
