@@ -38,7 +38,7 @@ constexpr std::size_t kBalanceEvery = 64;
 
 /// The least share of a step that a move must save on the slowest rank,
 /// so that timing noise moves no part back and forth.
-constexpr double kBalanceMinGain = 0.03;
+constexpr double kBalanceMinGain = 0.05;
 
 /// Every rank's costs of its element pass since the last look, and the
 /// split that would even them out. Fed the same numbers, every rank holds
