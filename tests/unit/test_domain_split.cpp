@@ -329,8 +329,8 @@ TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
               split_domain(set, 0, ranks, kNodeBlock).part_owner);
   }
   const std::size_t part = (set.size() + set.part_count() - 1) / set.part_count();
-  const std::vector<std::vector<double>> cases = {
-      {1, 3}, {3, 1}, {1, 2, 1}, {5, 1, 1, 5}, {1, 1000, 1}, {1000, 1, 1, 1, 1}};
+  const std::vector<std::vector<double>> cases = {{1, 3},       {3, 1},       {1, 2, 1},
+                                                  {5, 1, 1, 5}, {1, 1000, 1}, {1000, 1, 1, 1, 1}};
   for (const std::vector<double>& speeds : cases) {
     const int ranks = int(speeds.size());
     SCOPED_TRACE(::testing::PrintToString(speeds));

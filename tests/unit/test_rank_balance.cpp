@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "fdem/solver/domain_split.hpp"
-#include "fdem/solver/rank_balance.hpp"
 #include "fdem/solver/element_set.hpp"
+#include "fdem/solver/rank_balance.hpp"
 #include "support/structured_mesh.hpp"
 
 namespace fdem {
@@ -71,10 +71,10 @@ TEST(RankBalance, AMoveMustPayForItself) {
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
   // Slowest now: rank 1, 800 elements at 2 ns: 1.6 us a step; balanced
   // about 1.07 us: about 0.5 us a step saved.
-  EXPECT_FALSE(balance.look(set, even, 1e-4, 0, 1000).empty());   // 0.5 ms saved > 0.2 ms
-  EXPECT_TRUE(balance.look(set, even, 1e-3, 0, 1000).empty());    // not > 2 ms
-  EXPECT_TRUE(balance.look(set, even, 1e-4, 0, 100).empty());     // 50 us saved
-  EXPECT_TRUE(balance.look(set, even, 0, 0, 0).empty());          // no step left
+  EXPECT_FALSE(balance.look(set, even, 1e-4, 0, 1000).empty());  // 0.5 ms saved > 0.2 ms
+  EXPECT_TRUE(balance.look(set, even, 1e-3, 0, 1000).empty());   // not > 2 ms
+  EXPECT_TRUE(balance.look(set, even, 1e-4, 0, 100).empty());    // 50 us saved
+  EXPECT_TRUE(balance.look(set, even, 0, 0, 0).empty());         // no step left
 }
 
 // The cost at a look is the median since the last: one interrupted pass
@@ -98,8 +98,8 @@ TEST(RankBalance, OneSlowPassMovesNothing) {
 TEST(RankBalance, MovesBackAndForthGrowRare) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
-  const DomainSplit moved = split_domain(set, 0, 2, kNodeBlock, {},
-                                         part_owners_by_speed(set, {2.0, 1.0}));
+  const DomainSplit moved =
+      split_domain(set, 0, 2, kNodeBlock, {}, part_owners_by_speed(set, {2.0, 1.0}));
   RankBalance balance(2);
   EXPECT_FALSE(balance.due(kBalanceEvery - 1));
   EXPECT_TRUE(balance.due(kBalanceEvery));
@@ -108,8 +108,8 @@ TEST(RankBalance, MovesBackAndForthGrowRare) {
   std::vector<std::size_t> waits;
   for (int i = 0; i < 4; ++i) {
     const DomainSplit& now = i % 2 == 0 ? even : moved;
-    const std::vector<double> cost = i % 2 == 0 ? std::vector<double>{1e-9, 2e-9}
-                                                : std::vector<double>{1e-9, 0.5e-9};
+    const std::vector<double> cost =
+        i % 2 == 0 ? std::vector<double>{1e-9, 2e-9} : std::vector<double>{1e-9, 0.5e-9};
     balance.observe(pass_seconds(now, cost), now);
     ASSERT_FALSE(balance.look(set, now, 0, steps, 1000000).empty()) << "look " << i;
     std::size_t next = steps;

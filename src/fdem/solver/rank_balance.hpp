@@ -59,16 +59,17 @@ class RankBalance {
   /// Whether `steps` steps done call for a look.
   bool due(std::size_t steps) const { return steps >= next_look_; }
 
-  /// A look, after `steps` of `total_steps` steps: each rank's cost becomes the median of those observed since
-  /// the last look (a pass interrupted by the host, or the strain energy
-  /// of an energy step, moves no median), and the parts' owners that would
-  /// give each rank elements in proportion to its speed
-  /// (part_owners_by_speed) come back if the move pays: the slowest rank's
-  /// element pass, predicted from the costs, gets shorter by at least
-  /// kBalanceMinGain, and the time saved over the steps left is more than
-  /// twice `move_seconds` (what the last move took on the slowest rank;
-  /// before any, the first split's time). Empty otherwise, or while a rank is unmeasured. The
-  /// next look is due kBalanceEvery steps on, or more (see there).
+  /// A look, after `steps` of `total_steps` steps: each rank's cost
+  /// becomes the median of those observed since the last look (a pass
+  /// interrupted by the host, or the strain energy of an energy step,
+  /// moves no median), and the parts' owners that would give each rank
+  /// elements in proportion to its speed (part_owners_by_speed) come back
+  /// if the move pays: the slowest rank's element pass, predicted from the
+  /// costs, gets shorter by at least kBalanceMinGain, and the time saved
+  /// over the steps left is more than twice `move_seconds` (what the last
+  /// move took on the slowest rank; before any, the first split's time).
+  /// Empty otherwise, or while a rank is unmeasured. The next look is due
+  /// kBalanceEvery steps on, or more (see there).
   std::vector<int> look(const ElementSet& set, const DomainSplit& split, double move_seconds,
                         std::size_t steps, std::size_t total_steps);
 
@@ -81,8 +82,8 @@ class RankBalance {
 
   /// The parts' owners that balance the costs, if moving to them pays
   /// over `steps_left` steps (look()).
-  std::vector<int> paying_move(const ElementSet& set, const DomainSplit& split,
-                               double move_seconds, std::size_t steps_left) const;
+  std::vector<int> paying_move(const ElementSet& set, const DomainSplit& split, double move_seconds,
+                               std::size_t steps_left) const;
 
   std::vector<std::vector<double>> samples_;  ///< each rank's costs since the last look
   std::vector<double> cost_;

@@ -263,8 +263,8 @@ void Simulation::follow_rank_speeds() {
   std::vector<int> owner = balance_.look(set, domain_, move_seconds, step_, total_steps_);
   if (owner.empty()) return;
   const auto start = Clock::now();
-  DomainSplit moved = split_domain(set, domain_.rank, domain_.ranks, Leapfrog::kNodeBlock,
-                                   shared_, std::move(owner));
+  DomainSplit moved = split_domain(set, domain_.rank, domain_.ranks, Leapfrog::kNodeBlock, shared_,
+                                   std::move(owner));
   bring_nodes_for_split(domain_, moved, state_, halo_buffer_);
   apply_split(std::move(moved));
   move_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();

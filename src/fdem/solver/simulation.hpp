@@ -274,9 +274,9 @@ class Simulation {
   /// Where the ranks' timings start in rank_values_: the element pass's
   /// seconds of the step and the last move's, 2 each.
   std::size_t timing_values_ = 0;
-  SharedNodes shared_;          ///< the nodes every rank receives (enable_domain)
-  RankBalance balance_;         ///< one cost per rank when following their speeds; none else
-  double move_seconds_ = 0;     ///< this rank's last move of the parts, or first split [s]
+  SharedNodes shared_;       ///< the nodes every rank receives (enable_domain)
+  RankBalance balance_;      ///< one cost per rank when following their speeds; none else
+  double move_seconds_ = 0;  ///< this rank's last move of the parts, or first split [s]
   std::size_t balance_moves_ = 0;
   double balance_seconds_ = 0;
   RunWish run_wish_, agreed_wish_;
