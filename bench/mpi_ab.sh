@@ -7,10 +7,7 @@
 set -euo pipefail
 fdem=$1 case=$2 pairs=${3:-5} duration=${4:-2e-5}
 shift $(( $# < 4 ? $# : 4 ))
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-sets=(--set time.duration="$duration" --set "analysis.window=[0.0,$duration]" "$@")
+source "$(dirname "$0")/mpi_run_setup.sh"
 ns() {  # ns per element-step of one run on $1 threads; the rest: the launcher, if any
   local threads=$1; shift
   rm -rf "$work/out"

@@ -9,10 +9,7 @@
 set -euo pipefail
 a=$1 b=$2 case=$3 pairs=${4:-8} duration=${5:-4e-5}
 shift $(( $# < 5 ? $# : 5 ))
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-sets=(--set time.duration="$duration" --set "analysis.window=[0.0,$duration]" "$@")
+source "$(dirname "$0")/mpi_run_setup.sh"
 one() {  # ns per element-step, contact_forces and contact_detection us per step of build $1
   rm -rf "$work/out"
   mpirun -np "${RANKS:-2}" "$1" run "$case" -o "$work/out" --threads 1 --quiet "${sets[@]}" \

@@ -11,10 +11,7 @@
 set -euo pipefail
 fdem=$1 case=$2 triples=${3:-5} duration=${4:-2e-5}
 shift $(( $# < 4 ? $# : 4 ))
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-sets=(--set time.duration="$duration" --set "analysis.window=[0.0,$duration]" "$@")
+source "$(dirname "$0")/mpi_run_setup.sh"
 # ns per element-step, moves and move seconds of one run; $1 threads, $2
 # --balance (or -), the rest the launcher, if any.
 run() {
