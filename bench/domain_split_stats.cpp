@@ -11,7 +11,10 @@
 // and its forces on f, falls to their owners), halo_nodes and the bytes of
 // the step's values (RankValues: the part sums, the prescribed
 // forces, the mass damping's blocks, the terms' own, one flag), which ride
-// in the exchange after the kick.
+// in the exchange after the kick; then the wall time of the split itself
+// (Simulation::enable_domain: split_domain and the terms told), which a
+// move of the ranks' balance repeats (solver/rank_balance.hpp).
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,11 +51,14 @@ int main(int argc, char** argv) {
         (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
     const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
     const std::size_t elements = sim.mesh().element_count();
-    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s\n", "R", "elements", "parts",
-                "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "max_shared_1",
-                "halo_nodes", "values_B");
+    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s\n", "R", "elements",
+                "parts", "owned/mean", "computed/mean", "received_B/step", "peers", "shared",
+                "max_shared_1", "halo_nodes", "values_B", "split_ms");
     for (const int r : ranks) {
+      const auto start = std::chrono::steady_clock::now();
       sim.enable_domain(0, r);
+      const double split_ms =
+          1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const fdem::DomainSplit& d = sim.domain();
       std::size_t computed = 0, received = 0, shared = 0, most_shared = 0;
       int peers = 0;
@@ -68,9 +74,9 @@ int main(int argc, char** argv) {
       }
       const double mean = double(elements) / r;
       const std::size_t values = sizeof(double) * sim.rank_values().values.size();
-      std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %12zu %11zu %10zu\n", r, elements,
-                  d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean, received,
-                  peers, shared, most_shared, d.halo_nodes, values);
+      std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %12zu %11zu %10zu %9.1f\n", r,
+                  elements, d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
+                  received, peers, shared, most_shared, d.halo_nodes, values, split_ms);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "domain_split_stats: %s\n", e.what());

@@ -130,30 +130,41 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   // owns, by group of 8 (part boundaries fall on groups, so a group is in
   // one part); its ghost nodes: the other ranks' nodes of its parts'
   // elements and of its ghost elements. The halo carries the ghost nodes
-  // that are not shared anyway.
+  // that are not shared anyway. One pass over the elements finds them for
+  // every rank at once: the ranks that compute element k are its part's
+  // owner and its nodes' owners, and inside a rank's band those are one.
   const auto rank_count = static_cast<std::size_t>(ranks);
-  std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
-  const std::size_t groups = (elements + 7) / 8;
-  std::vector<char> ghost_group(groups), ghost(set.nodes);
-  std::vector<char> receives_from(rank_count * rank_count, 0);  ///< [r][q]: r receives from q
-  for (int r = 0; r < ranks; ++r) {
-    std::fill(ghost_group.begin(), ghost_group.end(), 0);
-    std::fill(ghost.begin(), ghost.end(), 0);
-    for (std::size_t k = 0; k < elements; ++k) {
-      const bool mine = d.part_owner[std::size_t(part_of[k])] == r;
-      const std::array<uint32_t, 3> nodes = {set.d0[k] / 2, set.d1[k] / 2, set.d2[k] / 2};
-      const bool touches = std::any_of(nodes.begin(), nodes.end(),
-                                       [&](uint32_t n) { return d.node_owner[n] == r; });
-      if (!mine && !touches) continue;
-      if (!mine) ghost_group[k / 8] = 1;
+  const auto key = [](int r, std::size_t i) { return uint64_t(r) << 32 | uint64_t(i); };
+  std::vector<uint64_t> ghost_groups, ghost_nodes;  ///< key(rank, group or node)
+  for (std::size_t k = 0; k < elements; ++k) {
+    const std::array<uint32_t, 3> nodes = {set.d0[k] / 2, set.d1[k] / 2, set.d2[k] / 2};
+    const int owner = d.part_owner[std::size_t(part_of[k])];
+    const std::array<int, 4> computers = {owner, d.node_owner[nodes[0]], d.node_owner[nodes[1]],
+                                          d.node_owner[nodes[2]]};
+    for (std::size_t i = 0; i < computers.size(); ++i) {
+      const int r = computers[i];
+      if (std::find(computers.begin(), computers.begin() + std::ptrdiff_t(i), r) !=
+          computers.begin() + std::ptrdiff_t(i))
+        continue;  // met already
+      if (r != owner) ghost_groups.push_back(key(r, k / 8));
       for (const uint32_t n : nodes)
-        if (d.node_owner[n] != r) ghost[n] = 1;
+        if (d.node_owner[n] != r) ghost_nodes.push_back(key(r, n));
     }
+  }
+  for (std::vector<uint64_t>* v : {&ghost_groups, &ghost_nodes}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
+  std::vector<char> receives_from(rank_count * rank_count, 0);  ///< [r][q]: r receives from q
+  auto group_at = ghost_groups.begin();
+  auto node_at = ghost_nodes.begin();
+  for (int r = 0; r < ranks; ++r) {
     RankLoad& load = d.loads.emplace_back();
     load.owned_elements = owned_elements[std::size_t(r)];
     load.computed_elements = load.owned_elements;
-    for (std::size_t g = 0; g < groups; ++g) {
-      if (!ghost_group[g]) continue;
+    for (; group_at != ghost_groups.end() && int(*group_at >> 32) == r; ++group_at) {
+      const std::size_t g = std::size_t(*group_at & 0xffffffffu);
       load.computed_elements += std::min(8 * g + 8, elements) - 8 * g;
       if (r != rank) continue;
       if (d.ghost_bounds.empty() || d.ghost_bounds.back() != 8 * g) {
@@ -173,8 +184,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
       load.received_nodes += d.shared_nodes[std::size_t(q)].size();
       from[q] = d.shared_in_halo && !d.shared_nodes[std::size_t(q)].empty();
     }
-    for (std::size_t n = 0; n < set.nodes; ++n) {
-      if (!ghost[n]) continue;
+    for (; node_at != ghost_nodes.end() && int(*node_at >> 32) == r; ++node_at) {
+      const auto n = std::size_t(*node_at & 0xffffffffu);
       ++d.halo_nodes;
       if (is_shared[n]) continue;
       ++load.received_nodes;

@@ -192,7 +192,7 @@ void Simulation::step() {
   // 8. Under a domain split, the parts may move to follow the ranks'
   // speeds (every rank alike, from the same timings).
   if (domain_.active() && follows_rank_speeds()) {
-    follow_rank_speeds();
+    balance_ranks();
     lap(clock, phases_.integration);
   }
 }
@@ -249,7 +249,7 @@ void Simulation::apply_split(DomainSplit split) {
   rank_values_ = fdem::rank_values(domain_, owner);
 }
 
-void Simulation::follow_rank_speeds() {
+void Simulation::balance_ranks() {
   const std::vector<double>& values = rank_values_.values;
   std::vector<double> seconds(std::size_t(domain_.ranks));
   double move_seconds = 0;

@@ -217,7 +217,7 @@ class Simulation {
   /// Step 8: the ranks' element-pass times of the step into the balance,
   /// and at each of its looks (RankBalance::due) the move it makes, if any.
   /// Collective.
-  void follow_rank_speeds();
+  void balance_ranks();
   /// Under a domain decomposition, every node's u, v and v_prev from its
   /// owner to every rank (gather_every_node), the terms' state left where
   /// it is: for the steps that read every node (field snapshots, the
