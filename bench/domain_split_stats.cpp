@@ -51,9 +51,9 @@ int main(int argc, char** argv) {
         (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
     const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
     const std::size_t elements = sim.mesh().element_count();
-    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s\n", "R", "elements",
-                "parts", "owned/mean", "computed/mean", "received_B/step", "peers", "shared",
-                "max_shared_1", "halo_nodes", "values_B", "split_ms");
+    std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s\n", "R", "elements", "parts",
+                "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "max_shared_1",
+                "halo_nodes", "values_B", "split_ms");
     for (const int r : ranks) {
       const auto start = std::chrono::steady_clock::now();
       sim.enable_domain(0, r);
