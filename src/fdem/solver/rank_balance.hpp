@@ -15,10 +15,10 @@
 ///
 /// The cost model is one number per rank, seconds per element: what its
 /// pass does not spend on elements (the loop's own overhead, the nodal
-/// terms it runs alongside) is not modelled, so a rank left with few
-/// elements looks slower than it is, and its share settles a little
-/// below the ideal (a few percent on the 15,000 elements of
-/// tests/cases/many_couples.toml).
+/// terms it runs alongside) is not modelled, and the cost per element
+/// itself changes with the share (the cache, the memory bandwidth the
+/// other ranks leave), so the balance settles near the ideal split, not at
+/// it (docs/performance.md, "The balance of the ranks").
 #include <cstddef>
 #include <vector>
 
