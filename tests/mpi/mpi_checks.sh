@@ -208,6 +208,15 @@ print(p["balance"], p["balance_moves"], *p["owned_elements"])' "$WORK/$1/summary
   FDEM_RANK_SLOWDOWN=1:3 ranks 2 count "${CRACK[@]}" --balance count || fail "count: exit $?"
   same "$WORK/one" "$WORK/count"
   [ "$(owned count | cut -d' ' -f1-2)" = "count 0" ] || fail "--balance count: $(owned count)"
+  # Either way each rank's cost is measured (about 3 times rank 0's for
+  # rank 1 in 8 runs by hand; once, under load, less than twice): rank 1's
+  # the larger.
+  /usr/bin/python3 -c '
+import json, sys
+ns = json.load(open(sys.argv[1]))["parallel"]["pass_ns_per_element"]
+print(ns)
+sys.exit(0 if len(ns) == 2 and ns[1] > ns[0] > 0 else 1)' "$WORK/count/summary.json" \
+    >"$WORK/count.ns" || fail "--balance count: pass_ns_per_element $(cat "$WORK/count.ns")"
   # The couples divided too: the nodes change hands, the couples stay with
   # their ranks and joint histories (with a skin of 1e-9 m the list is
   # rebuilt every few steps, so couples cut anew at a move would land on

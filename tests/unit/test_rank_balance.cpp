@@ -32,10 +32,10 @@ std::vector<double> pass_seconds(const DomainSplit& split, const std::vector<dou
 TEST(RankBalance, ASlowerRankGivesPartsAway) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
-  RankBalance balance(2);
+  RankBalance balance(2, true);
   EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty()) << "nothing measured yet";
-  EXPECT_TRUE(balance.active());
-  EXPECT_FALSE(RankBalance().active());
+  EXPECT_TRUE(balance.moves());
+  EXPECT_FALSE(RankBalance().moves());
   const std::vector<double> cost = {1e-9, 2e-9};
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
   const std::vector<int> owner = balance.look(set, even, 0, 0, 1000);
@@ -53,10 +53,10 @@ TEST(RankBalance, ASlowerRankGivesPartsAway) {
 TEST(RankBalance, NoiseMovesNothing) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
-  RankBalance balance(2);
+  RankBalance balance(2, true);
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1.01e-9}), even);
   EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty());
-  RankBalance slower(2);
+  RankBalance slower(2, true);
   for (int i = 0; i < 10; ++i) slower.observe(pass_seconds(even, {1e-9, 1.2e-9}), even);
   EXPECT_FALSE(slower.look(set, even, 0, 0, 1000).empty());
 }
@@ -66,7 +66,7 @@ TEST(RankBalance, NoiseMovesNothing) {
 TEST(RankBalance, AMoveMustPayForItself) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
-  RankBalance balance(2);
+  RankBalance balance(2, true);
   const std::vector<double> cost = {1e-9, 2e-9};
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, cost), even);
   // Slowest now: rank 1, 800 elements at 2 ns: 1.6 us a step; balanced
@@ -83,7 +83,7 @@ TEST(RankBalance, AMoveMustPayForItself) {
 TEST(RankBalance, OneSlowPassMovesNothing) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
-  RankBalance balance(2);
+  RankBalance balance(2, true);
   for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 1e-9}), even);
   balance.observe(pass_seconds(even, {1e-9, 30e-9}), even);
   EXPECT_TRUE(balance.look(set, even, 0, 0, 1000).empty());
@@ -100,7 +100,7 @@ TEST(RankBalance, MovesBackAndForthGrowRare) {
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
   const DomainSplit moved =
       split_domain(set, 0, 2, kNodeBlock, {}, part_owners_by_speed(set, {2.0, 1.0}));
-  RankBalance balance(2);
+  RankBalance balance(2, true);
   EXPECT_FALSE(balance.due(kBalanceEvery - 1));
   EXPECT_TRUE(balance.due(kBalanceEvery));
   // Costs that favour the other split at each look: a move each time.
@@ -124,6 +124,17 @@ TEST(RankBalance, MovesBackAndForthGrowRare) {
   EXPECT_TRUE(balance.look(set, even, 0, steps, 1000000).empty());
   EXPECT_TRUE(balance.due(steps + 8 * kBalanceEvery));
   EXPECT_FALSE(balance.due(steps + 8 * kBalanceEvery - 1));
+}
+
+// --balance count: the costs measured alike, no move ever proposed.
+TEST(RankBalance, WithoutMovesItOnlyMeasures) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2, false);
+  EXPECT_FALSE(balance.moves());
+  for (int i = 0; i < 10; ++i) balance.observe(pass_seconds(even, {1e-9, 3e-9}), even);
+  EXPECT_TRUE(balance.look(set, even, 0, kBalanceEvery, 1000000).empty());
+  EXPECT_EQ(balance.costs(), (std::vector<double>{1e-9, 3e-9}));
 }
 
 }  // namespace

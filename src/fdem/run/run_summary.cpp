@@ -233,6 +233,8 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
     std::size_t computed = 0, received = 0;
     int peers = 0;
     std::vector<std::size_t> owned;
+    Json pass_ns = Json::array();  // null for a rank not yet measured
+    for (const double c : sim.rank_costs()) pass_ns.push_back(c > 0 ? Json(1e9 * c) : Json());
     for (int q = 0; q < d.ranks; ++q) {
       const RankLoad& load = d.loads[std::size_t(q)];
       owned.push_back(load.owned_elements);
@@ -252,7 +254,8 @@ Json run_summary(const Case& c, const RunState& r, bool complete, const std::str
         {"balance", sim.follows_rank_speeds() ? "speed" : "count"},
         {"balance_moves", sim.balance_moves()},
         {"balance_s", sim.balance_seconds()},
-        {"owned_elements", owned}};
+        {"owned_elements", owned},
+        {"pass_ns_per_element", pass_ns}};
   }
   const CheckpointLog& k = r.checkpoints;
   j["checkpoint"] = {{"file", "checkpoint.bin"},

@@ -39,7 +39,7 @@ std::vector<int> RankBalance::look(const ElementSet& set, const DomainSplit& spl
 
 std::vector<int> RankBalance::paying_move(const ElementSet& set, const DomainSplit& split,
                                           double move_seconds, std::size_t steps_left) const {
-  if (!active() || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
+  if (!moves() || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
   std::vector<double> speeds;
   for (const double c : cost_) speeds.push_back(1.0 / c);
   std::vector<int> owner = part_owners_by_speed(set, speeds);

@@ -46,10 +46,13 @@ constexpr double kBalanceMinGain = 0.05;
 class RankBalance {
  public:
   RankBalance() = default;
-  explicit RankBalance(int ranks) : samples_(std::size_t(ranks)), cost_(std::size_t(ranks), 0.0) {}
+  /// For `ranks` ranks; with `moves` false it measures the costs but
+  /// proposes no move (fdem run --balance count).
+  RankBalance(int ranks, bool moves)
+      : samples_(std::size_t(ranks)), cost_(std::size_t(ranks), 0.0), moves_(moves) {}
 
-  /// Whether there are ranks to balance (a RankBalance of 2 or more).
-  bool active() const { return cost_.size() > 1; }
+  /// Whether it moves parts: 2 ranks or more, and `moves`.
+  bool moves() const { return moves_ && cost_.size() > 1; }
 
   /// One step's element-pass seconds of every rank, each over the
   /// elements it computed under `split` (its parts' and its ghost
@@ -68,7 +71,8 @@ class RankBalance {
   /// costs, gets shorter by at least kBalanceMinGain, and the time saved
   /// over the steps left is more than twice `move_seconds` (what the last
   /// move took on the slowest rank; before any, the first split's time).
-  /// Empty otherwise, or while a rank is unmeasured. The next look is due
+  /// Empty otherwise, while a rank is unmeasured, or without moves(). The
+  /// next look is due
   /// kBalanceEvery steps on, or more (see there).
   std::vector<int> look(const ElementSet& set, const DomainSplit& split, double move_seconds,
                         std::size_t steps, std::size_t total_steps);
@@ -87,6 +91,7 @@ class RankBalance {
 
   std::vector<std::vector<double>> samples_;  ///< each rank's costs since the last look
   std::vector<double> cost_;
+  bool moves_ = false;
   std::size_t wait_ = kBalanceEvery;       ///< steps from one look to the next
   std::size_t next_look_ = kBalanceEvery;  ///< steps done at the next look
 };

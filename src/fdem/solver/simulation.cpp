@@ -189,9 +189,10 @@ void Simulation::step() {
   std::swap(state_.u, state_.u_next);
   ++step_;
 
-  // 8. Under a domain split, the parts may move to follow the ranks'
-  // speeds (every rank alike, from the same timings).
-  if (domain_.active() && follows_rank_speeds()) {
+  // 8. Under a domain split, the ranks' costs measured, and the parts
+  // may move to follow their speeds (every rank alike, from the same
+  // timings).
+  if (domain_.active()) {
     balance_ranks();
     lap(clock, phases_.integration);
   }
@@ -207,7 +208,7 @@ void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
   for (const StepObserver* o : observers_) o->watched_nodes(shared_.nodes, shared_.every);
   std::sort(shared_.nodes.begin(), shared_.nodes.end());
   shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
-  balance_ = follow_speeds ? RankBalance(ranks) : RankBalance();
+  balance_ = RankBalance(ranks, follow_speeds);
   const auto start = Clock::now();
   apply_split(split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared_));
   // What a move will cost, before the first: about this split's time (a

@@ -124,7 +124,11 @@ class Simulation {
   /// The values that ride in the exchange after the kick under the split.
   const RankValues& rank_values() const { return rank_values_; }
   /// Whether the split follows the ranks' speeds (enable_domain).
-  bool follows_rank_speeds() const { return balance_.active(); }
+  bool follows_rank_speeds() const { return balance_.moves(); }
+  /// Each rank's seconds per element of its element pass at the balance's
+  /// last look (RankBalance::costs; 0 before the first, kBalanceEvery
+  /// steps in), with or without moves; empty without a domain split.
+  const std::vector<double>& rank_costs() const { return balance_.costs(); }
   /// Times the parts moved to follow the ranks' speeds, and this rank's
   /// wall time in those moves [s] (counted in the integration phase).
   std::size_t balance_moves() const { return balance_moves_; }
@@ -275,7 +279,7 @@ class Simulation {
   /// seconds of the step and the last move's, 2 each.
   std::size_t timing_values_ = 0;
   SharedNodes shared_;       ///< the nodes every rank receives (enable_domain)
-  RankBalance balance_;      ///< one cost per rank when following their speeds; none else
+  RankBalance balance_;      ///< the ranks' costs under a domain split, and their moves
   double move_seconds_ = 0;  ///< this rank's last move of the parts, or first split [s]
   std::size_t balance_moves_ = 0;
   double balance_seconds_ = 0;
