@@ -137,5 +137,28 @@ TEST(RankBalance, WithoutMovesItOnlyMeasures) {
   EXPECT_EQ(balance.costs(), (std::vector<double>{1e-9, 3e-9}));
 }
 
+// A move whose gain the ranks do not measure (the costs changed with the
+// shares) is undone at the next look, and the move back is not judged.
+TEST(RankBalance, AMoveThatDidNotPayIsUndone) {
+  const ElementSet set = plate();
+  const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
+  RankBalance balance(2, true);
+  balance.observe(pass_seconds(even, {1e-9, 2e-9}), even);
+  const std::vector<int> owner = balance.look(set, even, 0, kBalanceEvery, 1000000);
+  ASSERT_FALSE(owner.empty());
+  const DomainSplit moved = split_domain(set, 0, 2, kNodeBlock, {}, owner);
+  // Rank 0's share grew and its cost per element doubled: its pass now
+  // takes longer than rank 1's did before the move.
+  balance.observe(pass_seconds(moved, {2e-9, 2e-9}), moved);
+  EXPECT_EQ(balance.look(set, moved, 0, 3 * kBalanceEvery, 1000000), even.part_owner);
+  // Back on the even split with the first costs, the move pays again and
+  // is proposed again, judged anew at the look after.
+  balance.observe(pass_seconds(even, {1e-9, 2e-9}), even);
+  EXPECT_EQ(balance.look(set, even, 0, 7 * kBalanceEvery, 1000000), owner);
+  // A move that paid stands.
+  balance.observe(pass_seconds(moved, {1e-9, 2e-9}), moved);
+  EXPECT_TRUE(balance.look(set, moved, 0, 15 * kBalanceEvery, 1000000).empty());
+}
+
 }  // namespace
 }  // namespace fdem

@@ -30,11 +30,34 @@ std::vector<int> RankBalance::look(const ElementSet& set, const DomainSplit& spl
     cost_[r] = *middle;
     s.clear();
   }
-  std::vector<int> owner =
-      paying_move(set, split, move_seconds, total_steps > steps ? total_steps - steps : 0);
+  // The last move judged by what the ranks measured since: back to the
+  // split before it unless the slowest pass got shorter by at least half
+  // the least gain (the cost model does not hold where the costs change
+  // with the shares: a small share's pass overhead, its threads'
+  // barriers). A move back is judged no further.
+  const double now = measured_slowest(split);
+  std::vector<int> owner;
+  if (!moved_from_.empty() && moved_from_ != split.part_owner &&
+      now > (1.0 - 0.5 * kBalanceMinGain) * before_move_) {
+    owner.swap(moved_from_);
+  } else {
+    moved_from_.clear();
+    owner = paying_move(set, split, move_seconds, total_steps > steps ? total_steps - steps : 0);
+    if (!owner.empty()) {
+      moved_from_ = split.part_owner;
+      before_move_ = now;
+    }
+  }
   wait_ = owner.empty() ? std::max(kBalanceEvery, wait_ / 2) : 2 * wait_;
   next_look_ = steps + wait_;
   return owner;
+}
+
+double RankBalance::measured_slowest(const DomainSplit& split) const {
+  double worst = 0;
+  for (std::size_t r = 0; r < cost_.size(); ++r)
+    worst = std::max(worst, cost_[r] * double(split.loads[r].computed_elements));
+  return worst;
 }
 
 std::vector<int> RankBalance::paying_move(const ElementSet& set, const DomainSplit& split,

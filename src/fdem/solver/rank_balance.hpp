@@ -71,9 +71,11 @@ class RankBalance {
   /// costs, gets shorter by at least kBalanceMinGain, and the time saved
   /// over the steps left is more than twice `move_seconds` (what the last
   /// move took on the slowest rank; before any, the first split's time).
+  /// But a look right after a move first judges it: unless the slowest
+  /// rank's pass as measured got shorter by kBalanceMinGain / 2 or more,
+  /// the owners before it come back (a move back, judged no further).
   /// Empty otherwise, while a rank is unmeasured, or without moves(). The
-  /// next look is due
-  /// kBalanceEvery steps on, or more (see there).
+  /// next look is due kBalanceEvery steps on, or more (see there).
   std::vector<int> look(const ElementSet& set, const DomainSplit& split, double move_seconds,
                         std::size_t steps, std::size_t total_steps);
 
@@ -84,6 +86,9 @@ class RankBalance {
   /// The slowest rank's element pass with the parts of `part_owner` [s].
   double slowest(const ElementSet& set, const std::vector<int>& part_owner) const;
 
+  /// The slowest rank's element pass as measured under `split` [s].
+  double measured_slowest(const DomainSplit& split) const;
+
   /// The parts' owners that balance the costs, if moving to them pays
   /// over `steps_left` steps (look()).
   std::vector<int> paying_move(const ElementSet& set, const DomainSplit& split, double move_seconds,
@@ -92,6 +97,10 @@ class RankBalance {
   std::vector<std::vector<double>> samples_;  ///< each rank's costs since the last look
   std::vector<double> cost_;
   bool moves_ = false;
+  /// The parts' owners before the last move while it awaits its judgement
+  /// at the next look (empty otherwise), and the slowest pass measured then.
+  std::vector<int> moved_from_;
+  double before_move_ = 0;
   std::size_t wait_ = kBalanceEvery;       ///< steps from one look to the next
   std::size_t next_look_ = kBalanceEvery;  ///< steps done at the next look
 };
