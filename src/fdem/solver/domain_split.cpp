@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <span>
 
 #include "fdem/core/mpi_world.hpp"
@@ -111,7 +112,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   d.part_owner = part_owner.empty() ? part_owners(set, ranks) : std::move(part_owner);
   std::vector<long> part_of(elements);
   for (long p = 0; p < parts; ++p)
-    for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1]; ++k)
+    for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1];
+         ++k)
       part_of[k] = p;
   const std::vector<std::size_t> owned_elements = owned_element_counts(set, d.part_owner, ranks);
   d.node_owner = node_owners(set, part_of, d.part_owner, node_block);
@@ -190,8 +192,10 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
       if (is_shared[n]) continue;
       ++load.received_nodes;
       from[d.node_owner[n]] = 1;
-      if (r == rank) recv[std::size_t(d.node_owner[n])].push_back(int32_t(n));
-      else if (d.node_owner[n] == rank) send[std::size_t(r)].push_back(int32_t(n));
+      if (r == rank)
+        recv[std::size_t(d.node_owner[n])].push_back(int32_t(n));
+      else if (d.node_owner[n] == rank)
+        send[std::size_t(r)].push_back(int32_t(n));
     }
   }
   for (std::size_t r = 0; r < rank_count; ++r)
@@ -300,31 +304,44 @@ void exchange_after_kick(const DomainSplit& split, NodalState& state, RankValues
   }
 }
 
-void gather_every_node(const DomainSplit& split, NodalState& state,
-                       std::vector<double>& buffer) {
+namespace {
+
+/// `fields` of the nodes by_owner[r] from each rank r to every rank
+/// (MPI_Allgatherv), rank `rank`'s own from its `state`: the nodes of each
+/// list ascending, each field's 2 values per node.
+void gather_from_owners(const std::vector<std::vector<int32_t>>& by_owner, int rank,
+                        std::initializer_list<std::vector<double>*> fields,
+                        std::vector<double>& buffer) {
+  const std::size_t per_node = 2 * fields.size();
   std::vector<int> counts;
   std::size_t total = 0;
-  for (const auto& nodes : split.owned_nodes) {
-    counts.push_back(int(6 * nodes.size()));
-    total += 6 * nodes.size();
+  for (const auto& nodes : by_owner) {
+    counts.push_back(int(per_node * nodes.size()));
+    total += per_node * nodes.size();
   }
-  const std::vector<int32_t>& mine = split.owned_nodes[std::size_t(split.rank)];
-  buffer.resize(total + 6 * mine.size());
+  const std::vector<int32_t>& mine = by_owner[std::size_t(rank)];
+  buffer.resize(total + per_node * mine.size());
   double* const own = buffer.data() + total;
   double* out = own;
   for (const int32_t n : mine)
-    for (const std::vector<double>* field : {&state.u, &state.v, &state.v_prev}) {
+    for (const std::vector<double>* field : fields) {
       *out++ = (*field)[2 * std::size_t(n)];
       *out++ = (*field)[2 * std::size_t(n) + 1];
     }
-  gather_from_ranks({own, 6 * mine.size()}, {buffer.data(), total}, counts);
+  gather_from_ranks({own, per_node * mine.size()}, {buffer.data(), total}, counts);
   const double* in = buffer.data();
-  for (const auto& nodes : split.owned_nodes)
+  for (const auto& nodes : by_owner)
     for (const int32_t n : nodes)
-      for (std::vector<double>* field : {&state.u, &state.v, &state.v_prev}) {
+      for (std::vector<double>* field : fields) {
         (*field)[2 * std::size_t(n)] = *in++;
         (*field)[2 * std::size_t(n) + 1] = *in++;
       }
+}
+
+}  // namespace
+
+void gather_every_node(const DomainSplit& split, NodalState& state, std::vector<double>& buffer) {
+  gather_from_owners(split.owned_nodes, split.rank, {&state.u, &state.v, &state.v_prev}, buffer);
 }
 
 namespace {
@@ -362,36 +379,14 @@ void bring_nodes_for_split(const DomainSplit& before, const DomainSplit& after, 
   }
   std::vector<double> asked(total);
   gather_from_ranks(missing, asked, lengths);
-  // Each asked node once, grouped by its former owner (ascending within):
-  // that owner's piece of the values, 4 doubles a node.
+  // Each asked node once, grouped by its former owner (ascending within),
+  // its u and v from there.
   std::vector<char> listed(needs.size(), 0);
   for (const double n : asked) listed[std::size_t(n)] = 1;
   std::vector<std::vector<int32_t>> by_owner(ranks);
   for (std::size_t n = 0; n < listed.size(); ++n)
     if (listed[n]) by_owner[std::size_t(before.node_owner[n])].push_back(int32_t(n));
-  std::vector<int> value_counts;
-  std::size_t values = 0;
-  for (const auto& nodes : by_owner) {
-    value_counts.push_back(int(4 * nodes.size()));
-    values += 4 * nodes.size();
-  }
-  const std::vector<int32_t>& mine = by_owner[std::size_t(before.rank)];
-  buffer.resize(values + 4 * mine.size());
-  double* out = buffer.data() + values;
-  for (const int32_t n : mine)
-    for (const std::vector<double>* field : {&state.u, &state.v}) {
-      *out++ = (*field)[2 * std::size_t(n)];
-      *out++ = (*field)[2 * std::size_t(n) + 1];
-    }
-  gather_from_ranks({buffer.data() + values, 4 * mine.size()}, {buffer.data(), values},
-                    value_counts);
-  const double* in = buffer.data();
-  for (const auto& nodes : by_owner)
-    for (const int32_t n : nodes)
-      for (std::vector<double>* field : {&state.u, &state.v}) {
-        (*field)[2 * std::size_t(n)] = *in++;
-        (*field)[2 * std::size_t(n) + 1] = *in++;
-      }
+  gather_from_owners(by_owner, before.rank, {&state.u, &state.v}, buffer);
 }
 
 }  // namespace fdem
