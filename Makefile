@@ -19,7 +19,7 @@ PAPER_SWEEPS = fig04_matrix fig05_snapshots fig10_12_horizontal fig11_13_incline
 DEB_PACKAGES = build-essential cmake pkg-config libgmsh-dev libtomlplusplus-dev libcli11-dev \
   nlohmann-json3-dev libfftw3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib \
   python3-vtk9 pybind11-dev python3-dev python3-pytest \
-  libopenmpi-dev openmpi-bin \
+  libopenmpi-dev openmpi-bin libmetis-dev \
   strace
 # libFuzzer and the sanitizer runtimes come with clang; -fopenmp needs libomp.
 FUZZ_PACKAGES = clang libclang-rt-14-dev libomp-14-dev

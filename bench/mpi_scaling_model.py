@@ -8,9 +8,12 @@ such fabrics), from the loads that fdem's own split gives each rank:
     build/bench/domain_split_stats CASE [--set ...] -- 2 4 8 ... > STATS
     /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS [OWNED_US]]
 
-STATS is the tool's table (per R: the busiest rank's computed elements over
-the mean, the bytes it receives per step, its peers, the shared nodes, the
-most of them one rank owns); REPLICATED_US is the work every rank repeats
+STATS is the tool's table (or the rows of one partition of
+bench/metis_split_stats, which prints the same columns and more for
+fdem's bands and for METIS, counted element by element: `grep ' metis$'`):
+per R the busiest rank's computed elements over the mean, the bytes it
+receives per step, its peers, the shared nodes, the most of them one rank
+owns. REPLICATED_US is the work every rank repeats
 each step (the contact and the nodal terms, measured on one rank: the
 contact phases of summary.json per step); DIVIDED_US is the part of the
 contact that the ranks divide evenly (the couples of a list of at least
@@ -66,7 +69,7 @@ def read_stats(path):
     rows = {}
     for line in open(path):
         f = line.split()
-        if len(f) == 11 and f[0].isdigit():
+        if len(f) >= 11 and f[0].isdigit():
             r = int(f[0])
             rows[r] = dict(elements=int(f[1]), computed=float(f[4]), received=int(f[5]),
                            peers=int(f[6]), shared=int(f[7]), most_shared=int(f[8]))

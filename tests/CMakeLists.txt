@@ -41,6 +41,18 @@ add_test(NAME VtkReader.SnapshotAndMeshFiles
 set_tests_properties(VtkReader.SnapshotAndMeshFiles PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
   ENVIRONMENT "OMP_NUM_THREADS=1;FDEM_MESH_CACHE=${CMAKE_BINARY_DIR}/test_mesh_cache")
 
+# The split tools' tables read by the scaling model (bench/, docs/performance.md).
+if(FDEM_BUILD_BENCH)
+  add_test(NAME Bench.split_stats_feed_the_model
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/split_stats_model.sh
+                   $<TARGET_FILE:domain_split_stats> $<TARGET_FILE:metis_split_stats>
+                   ${CMAKE_SOURCE_DIR}/bench/mpi_scaling_model.py
+                   ${CMAKE_SOURCE_DIR}/cases/paper/horizontal.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/split_stats_model)
+  set_tests_properties(Bench.split_stats_feed_the_model PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMP_NUM_THREADS=1;FDEM_MESH_CACHE=${CMAKE_BINARY_DIR}/test_mesh_cache")
+endif()
+
 # Issue 18: mpirun -np 2 and -np 3 against one rank (tests/mpi/mpi_checks.sh);
 # only in a build with MPI (FDEM_MPI). Two processors each: RUN_SERIAL keeps
 # them from running beside the other tests on a small machine.
