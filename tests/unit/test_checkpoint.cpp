@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstring>
 #include <fstream>
 
 #include "fdem/core/checksum.hpp"
@@ -30,7 +31,8 @@ TEST(BinaryStream, ReadsBackWhatWasWrittenAndRefusesShortData) {
   w.put(std::vector<double>{1.5, -2.0, 1e-300});
   w.put(std::string("case"));
   w.put(true);
-  fdem::BinaryReader r(w.bytes(), "x.bin");
+  const std::string written = w.bytes();
+  fdem::BinaryReader r(written, "x.bin");
   EXPECT_EQ(r.get<uint64_t>(), 7u);
   std::vector<double> v;
   r.get(v, 3, "values");
@@ -41,7 +43,7 @@ TEST(BinaryStream, ReadsBackWhatWasWrittenAndRefusesShortData) {
   EXPECT_THROW(r.get<double>(), fdem::InputError);
 
   // An array of the wrong length names what it holds and the file.
-  fdem::BinaryReader wrong(w.bytes(), "x.bin");
+  fdem::BinaryReader wrong(written, "x.bin");
   wrong.get<uint64_t>();
   try {
     wrong.get(v, 4, "displacement values");
@@ -54,7 +56,8 @@ TEST(BinaryStream, ReadsBackWhatWasWrittenAndRefusesShortData) {
   // A length larger than the rest of the data is refused before allocating.
   fdem::BinaryWriter huge;
   huge.put(uint64_t(1) << 60);
-  fdem::BinaryReader h(huge.bytes(), "x.bin");
+  const std::string huge_bytes = huge.bytes();
+  fdem::BinaryReader h(huge_bytes, "x.bin");
   EXPECT_THROW(h.get(v), fdem::InputError);
 }
 
@@ -64,8 +67,14 @@ class CheckpointFile : public ::testing::Test {
     dir_ = fdem::test::scratch_dir("fdem_checkpoint_file");
     fs::create_directories(dir_);
     path_ = (dir_ / "checkpoint.bin").string();
-    fdem::write_checkpoint(path_, 42, payload_);
+    fdem::write_checkpoint(path_, 42, writer_of(payload_));
     bytes_ = fdem::test::read(path_);
+  }
+  /// A writer holding exactly `bytes`.
+  static fdem::BinaryWriter writer_of(const std::string& bytes) {
+    fdem::BinaryWriter w;
+    for (const char c : bytes) w.put(c);
+    return w;
   }
   void rewrite(const std::string& bytes) { std::ofstream(path_, std::ios::binary) << bytes; }
   /// The message of read_checkpoint's refusal ("" when it accepts the file).
@@ -90,6 +99,32 @@ TEST_F(CheckpointFile, AnIntactFileReadsBack) {
   const fdem::Checkpoint k = fdem::read_checkpoint(path_, 42);
   EXPECT_EQ(k.fingerprint, 42u);
   EXPECT_EQ(k.payload, payload_);
+}
+
+// A payload of several of the writer's pieces is written piece by piece:
+// the file is the one a single buffer would give, checksum included.
+TEST_F(CheckpointFile, APayloadOfManyPiecesIsTheOneBufferFile) {
+  std::string big(2 * fdem::BinaryWriter::kPieceBytes + 12345, '\0');
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = char((i * 2654435761u) >> 13);
+  fdem::BinaryWriter w;
+  w.put(uint64_t(7));
+  w.put(big);  // its length, then its bytes: across three pieces
+  ASSERT_EQ(w.pieces().size(), 3u);
+  EXPECT_EQ(w.pieces()[0].size(), fdem::BinaryWriter::kPieceBytes);
+  EXPECT_EQ(w.size(), 16 + big.size());
+  const std::string whole = w.bytes();
+  ASSERT_EQ(whole.size(), w.size());
+  EXPECT_EQ(whole.substr(16), big);
+
+  fdem::write_checkpoint(path_, 42, w);
+  const std::string file = fdem::test::read(path_);
+  ASSERT_EQ(file.size(), whole.size() + 40);
+  EXPECT_EQ(file.substr(32, whole.size()), whole);
+  uint64_t sum = 0;
+  std::memcpy(&sum, file.data() + file.size() - 8, 8);
+  EXPECT_EQ(sum, fdem::fnv1a64(std::string_view(file).substr(0, file.size() - 8)));
+  const fdem::Checkpoint k = fdem::read_checkpoint(path_, 42);
+  EXPECT_EQ(k.payload, whole);
 }
 
 TEST_F(CheckpointFile, TruncatedIsRefused) {

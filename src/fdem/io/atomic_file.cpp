@@ -13,6 +13,11 @@
 namespace fdem {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string_view whole = content;
+  write_file_atomic(path, std::span(&whole, 1));
+}
+
+void write_file_atomic(const std::string& path, std::span<const std::string_view> pieces) {
   const std::string tmp = path + ".tmp";
   // A new file, never one planted at the temporary name: a link there,
   // hard or symbolic, is removed rather than written through.
@@ -21,7 +26,9 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (fd < 0)
     throw OutputError("cannot write '" + path + "': " + std::strerror(errno) + " (creating '" +
                       tmp + "')");
-  const std::string failure = write_all(fd, content);
+  std::string failure;
+  for (const std::string_view piece : pieces)
+    if (failure.empty()) failure = write_all(fd, piece);
   if (!failure.empty()) {
     ::close(fd);
     ::unlink(tmp.c_str());

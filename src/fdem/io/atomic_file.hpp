@@ -1,6 +1,8 @@
 #pragma once
 /// \file Whole-file writes that never leave a half-written file.
+#include <span>
 #include <string>
+#include <string_view>
 
 namespace fdem {
 
@@ -10,5 +12,10 @@ namespace fdem {
 /// hard, is replaced, never written through. Throws OutputError naming the
 /// file.
 void write_file_atomic(const std::string& path, const std::string& content);
+
+/// The same for a file made of `pieces` one after the other, written in
+/// turn: a large file need not be copied into one buffer first (the
+/// checkpoint, io/checkpoint.hpp).
+void write_file_atomic(const std::string& path, std::span<const std::string_view> pieces);
 
 }  // namespace fdem

@@ -1,8 +1,32 @@
 #include "fdem/io/binary_stream.hpp"
 
+#include <algorithm>
+
 #include "fdem/core/error.hpp"
 
 namespace fdem {
+
+void BinaryWriter::append(const char* data, std::size_t n) {
+  size_ += n;
+  while (n > 0) {
+    // The first piece grows as a string does, so that a small writer stays
+    // small; the next ones are reserved whole.
+    if (pieces_.empty()) pieces_.emplace_back();
+    if (pieces_.back().size() == kPieceBytes) pieces_.emplace_back().reserve(kPieceBytes);
+    std::string& piece = pieces_.back();
+    const std::size_t take = std::min(n, kPieceBytes - piece.size());
+    piece.append(data, take);
+    data += take;
+    n -= take;
+  }
+}
+
+std::string BinaryWriter::bytes() const {
+  std::string all;
+  all.reserve(size_);
+  for (const std::string& piece : pieces_) all += piece;
+  return all;
+}
 
 BinaryReader::BinaryReader(std::string_view bytes, std::string source)
     : bytes_(bytes), source_(std::move(source)) {}

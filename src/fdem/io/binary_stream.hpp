@@ -11,7 +11,7 @@
 
 namespace fdem {
 
-/// Appends values to a byte string in the machine's native layout. A
+/// Appends values to a byte sequence in the machine's native layout. A
 /// checkpoint is read back by the same build on the same kind of machine;
 /// the file's magic number (checkpoint.hpp) catches another byte order.
 class BinaryWriter {
@@ -20,25 +20,36 @@ class BinaryWriter {
   template <typename T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+    append(reinterpret_cast<const char*>(&value), sizeof value);
   }
   /// An array: its length, then its elements.
   template <typename T>
   void put(const std::vector<T>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     put(uint64_t(values.size()));
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   /// A string: its length, then its characters.
   void put(const std::string& text) {
     put(uint64_t(text.size()));
-    bytes_ += text;
+    append(text.data(), text.size());
   }
-  /// Everything written so far.
-  const std::string& bytes() const { return bytes_; }
+  /// Everything written so far, in order, in pieces of kPieceBytes but the
+  /// last: a large payload (a checkpoint's) goes to its file piece by piece
+  /// and never needs one buffer of its size, nor the copy of a growing one.
+  const std::vector<std::string>& pieces() const { return pieces_; }
+  /// Everything written so far, in one string (a copy).
+  std::string bytes() const;
+  /// Bytes written so far.
+  std::size_t size() const { return size_; }
+
+  static constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
 
  private:
-  std::string bytes_;
+  void append(const char* data, std::size_t n);
+
+  std::vector<std::string> pieces_;
+  std::size_t size_ = 0;
 };
 
 /// Reads what a BinaryWriter wrote. Every read checks that the bytes are

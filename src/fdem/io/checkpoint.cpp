@@ -1,6 +1,8 @@
 #include "fdem/io/checkpoint.hpp"
 
 #include <cstring>
+#include <string_view>
+#include <vector>
 
 #include "fdem/core/checksum.hpp"
 #include "fdem/core/error.hpp"
@@ -30,18 +32,27 @@ uint64_t checkpoint_fingerprint(const std::string& resolved_toml) {
 }
 
 std::size_t write_checkpoint(const std::string& path, uint64_t fingerprint,
-                             const std::string& payload) {
+                             const BinaryWriter& payload) {
   BinaryWriter w;
   for (char c : kMagic) w.put(c);
   w.put(kCheckpointVersion);
   w.put(uint32_t(0));
   w.put(fingerprint);
   w.put(uint64_t(payload.size()));
-  std::string file = w.bytes() + payload;
-  const uint64_t sum = fnv1a64(file);
-  file.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  // The header, the payload's pieces and the checksum of all of them,
+  // written in turn: the payload (u, v and v_prev of every node and the
+  // probes' histories, 24 MB at a million elements) is never copied into
+  // one buffer (docs/performance.md, "Memory").
+  const std::string header = w.bytes();
+  std::vector<std::string_view> file{header};
+  uint64_t sum = fnv1a64(header);
+  for (const std::string& piece : payload.pieces()) {
+    file.push_back(piece);
+    sum = fnv1a64(piece, sum);
+  }
+  file.push_back(std::string_view(reinterpret_cast<const char*>(&sum), sizeof sum));
   write_file_atomic(path, file);
-  return file.size();
+  return header.size() + payload.size() + sizeof sum;
 }
 
 Checkpoint read_checkpoint(const std::string& path, uint64_t fingerprint) {

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "fdem/io/binary_stream.hpp"
+
 namespace fdem {
 
 /// Version of the checkpoint layout; a file of another version is refused.
@@ -27,7 +29,7 @@ uint64_t checkpoint_fingerprint(const std::string& resolved_toml);
 ///   payload length (u64), payload, FNV-1a 64 of all the preceding bytes (u64).
 /// Returns the file's size [bytes]. Throws OutputError naming the file.
 std::size_t write_checkpoint(const std::string& path, uint64_t fingerprint,
-                             const std::string& payload);
+                             const BinaryWriter& payload);
 
 /// Reads and verifies `path`. Throws InputError naming the file when it
 /// cannot be read, is no regular file of at most kMaxCheckpointBytes

@@ -65,7 +65,7 @@ void save_checkpoint(const std::string& dir, const Case& c, RunState& r, double 
     w.put(file);
     w.put(digest);
   }
-  r.checkpoints.bytes = write_checkpoint(checkpoint_path(dir), r.fingerprint, w.bytes());
+  r.checkpoints.bytes = write_checkpoint(checkpoint_path(dir), r.fingerprint, w);
   r.checkpoints.writes++;
   r.checkpoints.write_s += seconds_since(start);
 }
