@@ -15,8 +15,9 @@ namespace {
 
 /// A structured plate, plus a fan of 10 triangles around one node (two rows
 /// of corner slots: the vector path hands its group to the scalar one) and
-/// one node of no element (one row of the zero pair). 63 + 11 + 1 nodes: the
-/// sweep ends with a group of fewer than four.
+/// one node of no element (no row, as a node of no element of a rank's set
+/// has: its group goes the scalar way too). 63 + 11 + 1 nodes: the sweep
+/// ends with a group of fewer than four.
 Mesh mixed_mesh() {
   Mesh m = test::structured_rectangle(1e-2, 1e-2, 8, 6);
   const int32_t centre = int32_t(m.node_count());
@@ -77,7 +78,7 @@ TEST(KickDrift, FourNodePathGivesTheScalarPathsBits) {
   const ElementSet s = make_element_set(m);
   const long nodes = long(m.node_count());
   ASSERT_EQ(s.node_row_begin[64] - s.node_row_begin[63], 2u) << "the fan's centre: two rows";
-  ASSERT_EQ(s.node_row_begin[nodes] - s.node_row_begin[nodes - 1], 1u) << "the lone node";
+  ASSERT_EQ(s.node_row_begin[nodes] - s.node_row_begin[nodes - 1], 0u) << "the lone node: no row";
   KickArrays scalar = random_state(s, std::size_t(nodes));
   KickArrays wide = random_state(s, std::size_t(nodes));
   kick_and_drift_nodes(s, scalar.k, 0, nodes, false);

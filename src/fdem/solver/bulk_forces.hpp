@@ -33,13 +33,20 @@ class BulkForceTerm : public ForceTerm {
   /// `alongside` on the first thread before its own share.
   virtual void add_forces_alongside(const StepContext& step, NodalState& state,
                                     FunctionRef<void()> alongside) = 0;
-  /// The corner slots of the last pass, for the kick.
+  /// The corner slots of the last pass, for the kick: under a domain split
+  /// those of this rank's own and ghost elements, whose rows cover its own
+  /// nodes.
   virtual CornerForces corners() const = 0;
+  /// The whole mesh's element connectivity and parts, on every rank: what
+  /// split_domain reads.
+  virtual const ElementSet& topology() const = 0;
   /// Whether the last pass found an element with J <= 0 or a NaN.
   virtual bool inverted() const = 0;
-  /// Index of the first element with J <= 0 or a NaN at `u`; -1 if none.
+  /// Mesh index of the first element with J <= 0 or a NaN at `u` (of every
+  /// node, under a domain split too); -1 if none.
   virtual long first_inverted(const double* u) const = 0;
-  /// Cauchy stress (xx, yy, xy) of every element [Pa].
+  /// Cauchy stress (xx, yy, xy) of every element of the mesh [Pa], in mesh
+  /// order (under a domain split too, from u and v of every node).
   virtual void stresses(const double* u, const double* v, std::vector<double>& out) const = 0;
   /// The element limit of the time step (SPEC 1.7).
   virtual const StableStep& stable_step() const = 0;

@@ -350,49 +350,23 @@ double strain_energy(const ElementView& s, long begin, long end, const ElasticCo
   return energy;
 }
 
-/// Each part's sums as the owner of the part (DomainSplit) has them, 0 for
-/// the parts of other ranks: summed over the ranks, each sum arrives exact.
-void owned_part_sums(const DomainSplit& domain, const PassSums* part_sums, long parts,
-                     std::span<double> out) {
-  for (long p = 0; p < parts; ++p) {
-    const bool mine = domain.part_owner[std::size_t(p)] == domain.rank;
-    out[3 * std::size_t(p)] = mine ? part_sums[p].power : 0.0;
-    out[3 * std::size_t(p) + 1] = mine ? part_sums[p].energy : 0.0;
-    out[3 * std::size_t(p) + 2] = mine ? double(part_sums[p].inverted) : 0.0;
-  }
-}
-
 template <class Law, Viscosity viscosity>
 ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const double* u,
                      const double* v, double* slots, bool with_energy, ThreadTeam& team,
                      WorkSplit& split, FunctionRef<void()> alongside,
-                     const DomainSplit* domain, std::span<double> domain_sums) {
+                     std::span<const long> part_index, std::span<double> part_sums_out) {
   const ElementView s(set);
   const RangeFn range = range_for_cpu<Law, viscosity>();
   const long parts = long(set.part_count());
   // Each part's sums, added in part order below: the total, too, does not
-  // depend on the thread count or on which thread took which part.
-  PassSums part_sums[kMaxParts];
+  // depend on the thread count or on which thread took which part. A
+  // rank's set of a domain split has its ghost runs for parts besides, in
+  // a vector where they pass kMaxParts (then the pass allocates).
+  PassSums on_stack[kMaxParts];
+  std::vector<PassSums> on_heap(std::size_t(parts > long(kMaxParts) ? parts : 0));
+  PassSums* part_sums = parts > long(kMaxParts) ? on_heap.data() : on_stack;
   const std::size_t* part_begin = set.part_begin.data();
-  // Units [first, last) of the split: parts, or under a domain split the
-  // parts this rank owns, in runs of consecutive parts, then its ghost runs,
-  // each one unit (a part of its own, whose sums are dropped).
-  const auto run_units = [&](const auto& run_parts, long first, long last) {
-    if (!domain) return run_parts(first, last);
-    const long owned = long(domain->parts.size());
-    for (long i = first; i < std::min(last, owned);) {
-      long j = i + 1;
-      while (j < std::min(last, owned) &&
-             domain->parts[std::size_t(j)] == domain->parts[std::size_t(j - 1)] + 1)
-        ++j;
-      run_parts(domain->parts[std::size_t(i)], domain->parts[std::size_t(j - 1)] + 1);
-      i = j;
-    }
-    for (long i = std::max(first, owned); i < last; ++i) {
-      PassSums dropped;
-      range(s, &domain->ghost_bounds[2 * std::size_t(i - owned)], 0, 1, c, u, v, slots, &dropped);
-    }
-  };
+  const bool is_split = !part_index.empty();
   const auto run_parts = [&](long first, long last) {
     if (!with_energy) {
       range(s, part_begin, first, last, c, u, v, slots, part_sums);
@@ -400,25 +374,36 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
     }
     for (long p = first; p < last; ++p) {
       range(s, part_begin, p, p + 1, c, u, v, slots, part_sums);
-      // The strain energy while the part's element data is still in cache.
-      part_sums[p].energy =
-          strain_energy<Law>(s, long(part_begin[p]), long(part_begin[p + 1]), c, u);
+      // The strain energy while the part's element data is still in cache
+      // (a ghost run's sums are dropped: not computed).
+      if (!is_split || part_index[std::size_t(p)] >= 0)
+        part_sums[p].energy =
+            strain_energy<Law>(s, long(part_begin[p]), long(part_begin[p + 1]), c, u);
     }
   };
   // Elements write their own slots only: the end of the pass is the only
   // synchronisation.
-  const long units = domain ? long(domain->parts.size() + domain->ghost_runs()) : parts;
   if (run_parallel(team, long(set.size()))) {
     split.run(team, [&](long first, long last) {
       if (first == 0) alongside();  // member 0: the only range that starts at 0
-      run_units(run_parts, first, last);
+      run_parts(first, last);
     });
   } else {
     alongside();
-    run_units(run_parts, 0, units);
+    run_parts(0, parts);
   }
-  if (domain) {
-    owned_part_sums(*domain, part_sums, parts, domain_sums);
+  if (is_split) {
+    // Each of this rank's own parts' sums where the whole set has that
+    // part, 0 for the other ranks' parts: summed over the ranks, each sum
+    // arrives exact.
+    std::fill(part_sums_out.begin(), part_sums_out.end(), 0.0);
+    for (long p = 0; p < parts; ++p) {
+      const long whole = part_index[std::size_t(p)];
+      if (whole < 0) continue;
+      part_sums_out[3 * std::size_t(whole)] = part_sums[p].power;
+      part_sums_out[3 * std::size_t(whole) + 1] = part_sums[p].energy;
+      part_sums_out[3 * std::size_t(whole) + 2] = double(part_sums[p].inverted);
+    }
     return {};
   }
   ElementPass pass;
@@ -455,17 +440,17 @@ template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
                                   const double* u, const double* v, double* slots,
                                   bool with_energy, ThreadTeam& team, WorkSplit& split,
-                                  FunctionRef<void()> alongside, const DomainSplit* domain,
-                                  std::span<double> domain_sums) {
+                                  FunctionRef<void()> alongside, std::span<const long> part_index,
+                                  std::span<double> part_sums) {
   const Viscosity viscosity = viscosity_of(constants);
   if (viscosity == Viscosity::split)
     return assemble<Law, Viscosity::split>(elements, constants, u, v, slots, with_energy, team,
-                                           split, alongside, domain, domain_sums);
+                                           split, alongside, part_index, part_sums);
   if (viscosity == Viscosity::isotropic)
     return assemble<Law, Viscosity::isotropic>(elements, constants, u, v, slots, with_energy,
-                                               team, split, alongside, domain, domain_sums);
+                                               team, split, alongside, part_index, part_sums);
   return assemble<Law, Viscosity::none>(elements, constants, u, v, slots, with_energy, team,
-                                        split, alongside, domain, domain_sums);
+                                        split, alongside, part_index, part_sums);
 }
 
 template <class Law>
@@ -489,12 +474,12 @@ void element_stresses(const ElementSet& elements, const ElasticConstants& consta
 template ElementPass element_corner_forces<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
                                                        const double*, const double*, double*,
                                                        bool, ThreadTeam&, WorkSplit&,
-                                                       FunctionRef<void()>, const DomainSplit*,
-                                                      std::span<double>);
+                                                       FunctionRef<void()>, std::span<const long>,
+                                                       std::span<double>);
 template ElementPass element_corner_forces<LinearLaw>(const ElementSet&, const ElasticConstants&,
                                                       const double*, const double*, double*,
                                                       bool, ThreadTeam&, WorkSplit&,
-                                                      FunctionRef<void()>, const DomainSplit*,
+                                                      FunctionRef<void()>, std::span<const long>,
                                                       std::span<double>);
 template void element_stresses<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
                                            const double*, const double*, std::vector<double>&);

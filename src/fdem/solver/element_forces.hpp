@@ -9,7 +9,6 @@
 #include "fdem/core/thread_team.hpp"
 #include "fdem/core/work_split.hpp"
 #include "fdem/material/elastic_constants.hpp"
-#include "fdem/solver/domain_split.hpp"
 #include "fdem/solver/element_set.hpp"
 
 namespace fdem {
@@ -34,22 +33,23 @@ struct ElementPass {
 /// the first thread before its parts (on one thread: before all parts) and
 /// is timed with them, so that the split balances it too: work that reads
 /// u and v and writes no corner slot, such as the contact forces.
-/// Allocates nothing once `split` has run. With a `domain` (domain
-/// decomposition, domain_split.hpp) only the parts this rank owns and its
-/// ghost runs, the units of `split` being those parts then those runs; the
-/// pass then returns no sums but writes each part's into `domain_sums` (3
-/// per part: damping power, strain energy, inverted elements) where this
-/// rank owns the part, 0 elsewhere (the ghost runs' sums are dropped),
-/// for the caller to sum over the ranks (exact: one value each) and to add
-/// up with pass_of_part_sums, in part order as without. Instantiated for
-/// MunjizaLaw and LinearLaw (material/element_laws.hpp).
+/// Allocates nothing once `split` has run (but for a set of more than
+/// kMaxParts parts). With a `part_index` (a rank's set of a domain split,
+/// element_subset: for each part of `elements`, the part of the whole set
+/// it is, or -1 for a ghost run) the pass returns no sums but writes each
+/// own part's into `part_sums` at that whole part (3 per part: damping
+/// power, strain energy, inverted elements), 0 for the other parts (the
+/// ghost runs' sums are dropped), for the caller to sum over the ranks
+/// (exact: one value each) and to add up with pass_of_part_sums, in part
+/// order as without. Instantiated for MunjizaLaw and LinearLaw
+/// (material/element_laws.hpp).
 template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
                                   const double* u, const double* v, double* slots,
                                   bool with_energy, ThreadTeam& team, WorkSplit& split,
                                   FunctionRef<void()> alongside,
-                                  const DomainSplit* domain = nullptr,
-                                  std::span<double> domain_sums = {});
+                                  std::span<const long> part_index = {},
+                                  std::span<double> part_sums = {});
 
 /// The totals of the per-part sums (3 per part) that a pass under a domain
 /// split wrote, once summed over the ranks, added in part order.

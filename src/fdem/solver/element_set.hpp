@@ -26,7 +26,13 @@ namespace fdem {
 /// padded with the offset of a pair that stays zero: nearly every node has
 /// one row, so the node pass runs a loop of fixed length with no branch to
 /// mispredict (a loop over each node's own count of corners cost twice as
-/// much, measured).
+/// much, measured). A node with no corner in the set has no row.
+///
+/// A set may also hold some of the mesh's elements only (element_subset:
+/// a rank's own and ghost elements under a domain split, domain_split.hpp),
+/// in mesh order, each run of them a part of its own; part_first then says
+/// which triangle each element is. A set of the connectivity alone
+/// (element_topology) is what the domain split reads.
 struct ElementSet {
   /// Dof indices 2 n of the nodes n0, n1, n2 (CCW): where their x sits in
   /// the interleaved nodal arrays, for the gathers of u and v.
@@ -40,12 +46,18 @@ struct ElementSet {
   /// summed per part and then in part order, so they too do not depend on
   /// the thread count or on which thread took which part.
   std::vector<std::size_t> part_begin;  ///< part p spans [part_begin[p], part_begin[p+1])
-  std::size_t nodes = 0;                ///< node count of the mesh
-  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1]), at least one
+  /// The mesh's index of each part's first element: element k of part p is
+  /// triangle part_first[p] + k - part_begin[p] (part_begin itself for a
+  /// set of the whole mesh).
+  std::vector<std::size_t> part_first;
+  std::size_t nodes = 0;                 ///< node count of the mesh
+  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1]); none without a corner
   std::vector<uint32_t> node_slots;      ///< kRowSlots offsets of corner (x, y) pairs per row
 
   std::size_t size() const { return d0.size(); }
   std::size_t part_count() const { return part_begin.size() - 1; }
+  /// The mesh's index of element k of the set.
+  std::size_t mesh_element(std::size_t k) const;
   /// Offset in the slots of the pair that pads the rows: it stays zero.
   std::size_t zero_slot() const { return 48 * ((size() + 7) / 8); }
   /// Length of the slot array the assembly writes: 48 slots for each group
@@ -74,7 +86,31 @@ constexpr std::size_t kPartMin = 256;
 std::size_t part_count_for(std::size_t elements);
 
 /// Builds the element set of an oriented mesh in `parts` parts (0: as
-/// part_count_for chooses; at most kMaxParts).
+/// part_count_for chooses; at most kMaxParts): element_topology, then
+/// add_element_geometry and add_node_rows.
 ElementSet make_element_set(const Mesh& mesh, std::size_t parts = 0);
+
+/// The connectivity and the parts of the mesh's element set, without its
+/// geometry and rows: what split_domain reads (12 bytes an element).
+ElementSet element_topology(const Mesh& mesh, std::size_t parts = 0);
+
+/// The elements of `runs` (ascending, disjoint [b, e) pairs of element
+/// indices of `whole`, each starting on a multiple of 8, as parts and ghost
+/// runs do) as a set of their own in `out` (its buffers reused), each run
+/// one part, with their geometry from the reference coordinates `x`, `y`
+/// (one per node) and no rows. Each element's data are those of the whole
+/// set, bit for bit, and its lane in a group of 8 the same, so the element
+/// pass gives each element the same forces.
+void element_subset(const ElementSet& whole, const std::vector<double>& x,
+                    const std::vector<double>& y, const std::vector<std::size_t>& runs,
+                    ElementSet& out);
+
+/// F0^{-1} and A0 of every element of `set` from the reference coordinates.
+void add_element_geometry(ElementSet& set, const std::vector<double>& x,
+                          const std::vector<double>& y);
+
+/// Each node's rows of corner slots (what the kick sums), for the elements
+/// of `set`.
+void add_node_rows(ElementSet& set);
 
 }  // namespace fdem

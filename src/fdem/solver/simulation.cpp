@@ -210,7 +210,7 @@ void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
   shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
   balance_ = RankBalance(ranks, follow_speeds);
   const auto start = Clock::now();
-  apply_split(split_domain(*bulk_->corners().set, rank, ranks, Leapfrog::kNodeBlock, shared_));
+  apply_split(split_domain(bulk_->topology(), rank, ranks, Leapfrog::kNodeBlock, shared_));
   // What a move will cost, before the first: about this split's time (a
   // move adds only the few nodes it brings).
   move_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
@@ -260,7 +260,7 @@ void Simulation::balance_ranks() {
   }
   balance_.observe(seconds, domain_);
   if (!balance_.due(step_)) return;
-  const ElementSet& set = *bulk_->corners().set;
+  const ElementSet& set = bulk_->topology();
   std::vector<int> owner = balance_.look(set, domain_, move_seconds, step_, total_steps_);
   if (owner.empty()) return;
   const auto start = Clock::now();

@@ -1,0 +1,170 @@
+// A rank's own elements as a set of their own (element_subset, and the
+// element term under a domain split, solver/element_force_term.hpp): what
+// makes each rank hold the element data of its share only. The claim to
+// check is bit-identity with the whole mesh's set: the same data per
+// element, the same corner forces at the rank's nodes, the same part sums,
+// stresses and inverted element. The end-to-end byte identity of a run
+// over ranks is the Mpi.* tests'.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fdem/material/element_laws.hpp"
+#include "fdem/solver/corner_forces.hpp"
+#include "fdem/solver/domain_split.hpp"
+#include "fdem/solver/element_force_term.hpp"
+#include "fdem/solver/leapfrog.hpp"
+#include "support/simulation.hpp"
+#include "support/structured_mesh.hpp"
+
+namespace fdem {
+namespace {
+
+/// A 40 x 80 plate (6400 triangles, 25 parts), its interior nodes jittered
+/// so that no two elements have the same geometry.
+Mesh jittered_plate() {
+  Mesh m = test::structured_rectangle(1e-2, 2e-2, 40, 80);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.05e-3, 0.05e-3);
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    const bool edge = m.x[n] == 0 || m.y[n] == 0 || m.x[n] > 0.999e-2 || m.y[n] > 1.999e-2;
+    if (!edge) {
+      m.x[n] += jitter(rng);
+      m.y[n] += jitter(rng);
+    }
+  }
+  return m;
+}
+
+ElasticConstants viscous_constants() {
+  IsotropicMaterial s;
+  s.density = 2600;
+  s.youngs_modulus = 10e9;
+  s.poisson_ratio = 0.25;
+  s.viscous_damping = 30;
+  return elastic_constants(s);
+}
+
+/// Displacements of a few micrometres and velocities of a few mm/s, random.
+NodalState random_state(const Mesh& m) {
+  NodalState state;
+  state.owned = m.node_count();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> du(-2e-6, 2e-6), dv(-3e-3, 3e-3);
+  for (std::size_t i = 0; i < 2 * m.node_count(); ++i) {
+    state.u.push_back(du(rng));
+    state.v.push_back(dv(rng));
+  }
+  return state;
+}
+
+TEST(ElementSubset, EachElementIsTheWholeSetsBitForBit) {
+  const Mesh m = jittered_plate();
+  const ElementSet whole = make_element_set(m);
+  ASSERT_GE(whole.part_count(), 10u);
+  // A part, a run of groups inside another part (as a ghost run is), and
+  // the set's last part, which ends off a multiple of 8.
+  const std::size_t last = whole.part_count() - 1;
+  const std::vector<std::size_t> runs = {whole.part_begin[2], whole.part_begin[3],
+                                         whole.part_begin[6] + 16, whole.part_begin[6] + 48,
+                                         whole.part_begin[last], whole.size()};
+  ElementSet sub;
+  element_subset(whole, m.x, m.y, runs, sub);
+  ASSERT_EQ(sub.part_count(), 3u);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < runs.size(); i += 2)
+    for (std::size_t e = runs[i]; e < runs[i + 1]; ++e, ++k) {
+      ASSERT_EQ(sub.mesh_element(k), e);
+      EXPECT_EQ(k % 8, e % 8) << "lane";  // the same lane of its group of 8
+      EXPECT_EQ(sub.d0[k], whole.d0[e]);
+      EXPECT_EQ(sub.d1[k], whole.d1[e]);
+      EXPECT_EQ(sub.d2[k], whole.d2[e]);
+      // Exact equality: the same formula on the same coordinates.
+      EXPECT_EQ(sub.g00[k], whole.g00[e]);
+      EXPECT_EQ(sub.g01[k], whole.g01[e]);
+      EXPECT_EQ(sub.g10[k], whole.g10[e]);
+      EXPECT_EQ(sub.g11[k], whole.g11[e]);
+      EXPECT_EQ(sub.area0[k], whole.area0[e]);
+    }
+  EXPECT_EQ(k, sub.size());
+  // Its rows list exactly the corners of its own elements, under their
+  // nodes, in element order; a node with none has no row.
+  add_node_rows(sub);
+  std::vector<std::vector<uint32_t>> expected(m.node_count());
+  for (std::size_t e = 0; e < sub.size(); ++e)
+    for (std::size_t a = 0; a < 3; ++a)
+      expected[(a == 0 ? sub.d0[e] : a == 1 ? sub.d1[e] : sub.d2[e]) / 2].push_back(corner_slot(e, a));
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    std::vector<uint32_t> listed;
+    for (uint32_t i = kRowSlots * sub.node_row_begin[n]; i < kRowSlots * sub.node_row_begin[n + 1]; ++i)
+      if (sub.node_slots[i] != sub.zero_slot()) listed.push_back(sub.node_slots[i]);
+    EXPECT_EQ(listed, expected[n]) << "node " << n;
+  }
+}
+
+// For 2, 3 and 5 ranks, each rank's term under its split against the term
+// of the whole mesh: every node a rank owns gets the same corner forces,
+// the ranks' own part sums together give the same totals, and the
+// stresses and the inverted element (computed part by part) are the same.
+TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
+  const Mesh m = jittered_plate();
+  const ElasticConstants c = viscous_constants();
+  NodalState state = random_state(m);
+  StepContext step;
+  step.team = &test::context().team();
+  step.energy_step = true;
+  step.dt = 1e-9;
+
+  ElementForces<MunjizaLaw> whole(m, c, 0.0);
+  whole.add_forces(step, state);
+  StepEnergy whole_energy;
+  whole.add_energy(step, state, whole_energy);
+  ASSERT_GT(whole_energy.strain, 0.0);
+  ASSERT_GT(whole_energy.damping, 0.0);
+  std::vector<double> whole_stress;
+  whole.stresses(state.u.data(), state.v.data(), whole_stress);
+
+  for (const int ranks : {2, 3, 5}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    std::vector<double> sums(3 * whole.topology().part_count(), 0.0);
+    for (int r = 0; r < ranks; ++r) {
+      ElementForces<MunjizaLaw> term(m, c, 0.0);
+      const DomainSplit split = split_domain(term.topology(), r, ranks, Leapfrog::kNodeBlock);
+      term.set_domain(&split);
+      EXPECT_LT(term.corners().set->size(), whole.corners().set->size());
+      term.add_forces(step, state);
+      for (std::size_t n = 0; n < m.node_count(); ++n) {
+        if (split.node_owner[n] != r) continue;
+        const XY mine = corner_force(*term.corners().set, term.corners().slots, long(n));
+        const XY all = corner_force(*whole.corners().set, whole.corners().slots, long(n));
+        ASSERT_EQ(mine[0], all[0]) << "node " << n;
+        ASSERT_EQ(mine[1], all[1]) << "node " << n;
+      }
+      const std::span<double> own = term.rank_sums();
+      for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += own[i];  // one owner each: exact
+      std::vector<double> stress;
+      term.stresses(state.u.data(), state.v.data(), stress);
+      EXPECT_EQ(stress, whole_stress);
+    }
+    const ElementPass pass = pass_of_part_sums(sums);
+    EXPECT_EQ(pass.strain_energy, whole_energy.strain);
+    EXPECT_EQ(pass.damping_power * step.dt, whole_energy.damping);
+  }
+
+  // An element inverted by moving one node across its opposite edge: the
+  // same mesh index from the whole set and from any rank of a split.
+  const std::size_t victim = 4321;
+  const uint32_t node = whole.topology().d0[victim] / 2;
+  const uint32_t opposite = whole.topology().d1[victim] / 2;
+  state.u[2 * node] += 2 * (m.x[opposite] - m.x[node]);
+  state.u[2 * node + 1] += 2 * (m.y[opposite] - m.y[node]);
+  const long first = whole.first_inverted(state.u.data());
+  ASSERT_GE(first, 0);
+  ElementForces<MunjizaLaw> term(m, c, 0.0);
+  const DomainSplit split = split_domain(term.topology(), 1, 3, Leapfrog::kNodeBlock);
+  term.set_domain(&split);
+  EXPECT_EQ(term.first_inverted(state.u.data()), first);
+}
+
+}  // namespace
+}  // namespace fdem
