@@ -7,6 +7,7 @@
 // over ranks is the Mpi.* tests'.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "fdem/material/element_laws.hpp"
@@ -164,6 +165,46 @@ TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
   const DomainSplit split = split_domain(term.topology(), 1, 3, Leapfrog::kNodeBlock);
   term.set_domain(&split);
   EXPECT_EQ(term.first_inverted(state.u.data()), first);
+}
+
+// A rank's set has its ghost runs for parts besides its own, and may pass
+// kMaxParts (a rank with nearly every part, as the balance gives the other
+// of a very slow rank): the pass then keeps its part sums on the heap. Here
+// every part of a 256-part plate cut in two: 512 parts, every corner force
+// the whole set's bit for bit, the totals its own to round-off (other
+// parts, so other partial sums).
+TEST(ElementSubset, APassOfMoreThanMaxParts) {
+  const Mesh m = test::structured_rectangle(1e-2, 2e-2, 128, 256);  // 65,536 triangles
+  const ElasticConstants c = viscous_constants();
+  NodalState state = random_state(m);
+  ElementSet whole = make_element_set(m);
+  ASSERT_EQ(whole.part_count(), kMaxParts);
+  std::vector<std::size_t> halves;
+  for (std::size_t p = 0; p < whole.part_count(); ++p) {
+    const std::size_t b = whole.part_begin[p], e = whole.part_begin[p + 1], mid = b + (e - b) / 16 * 8;
+    halves.insert(halves.end(), {b, mid, mid, e});
+  }
+  ElementSet cut;
+  element_subset(whole, m.x, m.y, halves, cut);
+  add_node_rows(cut);
+  ASSERT_EQ(cut.part_count(), 2 * kMaxParts);
+  const auto pass = [&](const ElementSet& set, std::vector<double>& slots) {
+    slots.assign(set.slot_size(), 0.0);
+    WorkSplit split(long(set.part_count()));
+    return element_corner_forces<MunjizaLaw>(set, c, state.u.data(), state.v.data(), slots.data(),
+                                             true, test::context().team(), split, [] {});
+  };
+  std::vector<double> whole_slots, cut_slots;
+  const ElementPass a = pass(whole, whole_slots), b = pass(cut, cut_slots);
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    const XY x = corner_force(whole, whole_slots.data(), long(n));
+    const XY y = corner_force(cut, cut_slots.data(), long(n));
+    ASSERT_EQ(x[0], y[0]) << "node " << n;
+    ASSERT_EQ(x[1], y[1]) << "node " << n;
+  }
+  ASSERT_GT(a.strain_energy, 0.0);
+  EXPECT_NEAR(b.strain_energy, a.strain_energy, 1e-12 * a.strain_energy);
+  EXPECT_NEAR(b.damping_power, a.damping_power, 1e-12 * std::abs(a.damping_power));
 }
 
 }  // namespace
