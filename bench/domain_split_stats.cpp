@@ -16,45 +16,25 @@
 // move of the ranks' balance repeats (solver/rank_balance.hpp).
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "fdem/core/execution_context.hpp"
-#include "fdem/model/case_input.hpp"
-#include "fdem/model/mesh_builder.hpp"
-#include "fdem/model/model_builder.hpp"
-#include "fdem/solver/simulation.hpp"
+#include "split_tool.hpp"
 
 int main(int argc, char** argv) {
-  std::vector<std::string> overrides;
-  std::vector<int> ranks;
-  bool after_dash = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--") after_dash = true;
-    else if (after_dash) ranks.push_back(std::atoi(a.c_str()));
-    else if (a == "--set" && i + 1 < argc) overrides.push_back(argv[++i]);
-  }
-  if (argc < 2 || ranks.empty()) {
+  const fdem::bench::SplitToolArgs args = fdem::bench::split_tool_args(argc, argv);
+  if (args.ranks.empty()) {
     std::fprintf(stderr, "usage: domain_split_stats CASE [--set key=value ...] -- R1 R2 ...\n");
     return 2;
   }
   try {
-    std::string resolved;
-    const fdem::Case c = fdem::read_case(argv[1], overrides, &resolved);
-    fdem::ExecutionContext exec(1);
-    fdem::SimulationParts parts = fdem::build_simulation_parts(c, fdem::build_mesh(c));
-    fdem::Simulation sim(std::move(parts), exec);
-    const std::string scratch =
-        (std::filesystem::temp_directory_path() / "fdem_domain_split_stats").string();
-    const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
+    const fdem::bench::SplitToolModel model(args, "domain_split_stats");
+    fdem::Simulation& sim = *model.sim;
     const std::size_t elements = sim.mesh().element_count();
     std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s\n", "R", "elements", "parts",
                 "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "max_shared_1",
                 "halo_nodes", "values_B", "split_ms");
-    for (const int r : ranks) {
+    for (const int r : args.ranks) {
       const auto start = std::chrono::steady_clock::now();
       sim.enable_domain(0, r);
       const double split_ms =

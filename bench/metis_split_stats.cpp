@@ -26,17 +26,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "fdem/core/execution_context.hpp"
-#include "fdem/model/case_input.hpp"
-#include "fdem/model/mesh_builder.hpp"
-#include "fdem/model/model_builder.hpp"
-#include "fdem/solver/simulation.hpp"
+#include "split_tool.hpp"
 
 namespace {
 
@@ -162,35 +156,21 @@ void print_row(int r, std::size_t elements, std::size_t parts, const Loads& l,
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> overrides;
-  std::vector<int> ranks;
-  bool after_dash = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--") after_dash = true;
-    else if (after_dash) ranks.push_back(std::atoi(a.c_str()));
-    else if (a == "--set" && i + 1 < argc) overrides.push_back(argv[++i]);
-  }
-  if (argc < 2 || ranks.empty() ||
-      std::any_of(ranks.begin(), ranks.end(), [](int r) { return r < 2; })) {
+  const fdem::bench::SplitToolArgs args = fdem::bench::split_tool_args(argc, argv);
+  if (args.ranks.empty() ||
+      std::any_of(args.ranks.begin(), args.ranks.end(), [](int r) { return r < 2; })) {
     std::fprintf(stderr, "usage: metis_split_stats CASE [--set key=value ...] -- R1 R2 ... (each >= 2)\n");
     return 2;
   }
   try {
-    std::string resolved;
-    const fdem::Case c = fdem::read_case(argv[1], overrides, &resolved);
-    fdem::ExecutionContext exec(1);
-    fdem::SimulationParts parts = fdem::build_simulation_parts(c, fdem::build_mesh(c));
-    fdem::Simulation sim(std::move(parts), exec);
-    const std::string scratch =
-        (std::filesystem::temp_directory_path() / "fdem_metis_split_stats").string();
-    const fdem::Probes probes = fdem::build_probes(c, sim, scratch);
+    const fdem::bench::SplitToolModel model(args, "metis_split_stats");
+    fdem::Simulation& sim = *model.sim;
     const fdem::Mesh& mesh = sim.mesh();
     const fdem::ElementSet set = fdem::make_element_set(mesh);  // the parts of the sim's own
     std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s %6s\n", "R", "elements",
                 "parts", "owned/mean", "computed/mean", "received_B/step", "peers", "shared",
                 "max_shared_1", "halo_nodes", "values_B", "edge_cut", "split");
-    for (const int r : ranks) {
+    for (const int r : args.ranks) {
       sim.enable_domain(0, r);
       const fdem::DomainSplit& d = sim.domain();
       std::vector<int32_t> shared;

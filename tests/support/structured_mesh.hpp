@@ -2,6 +2,7 @@
 // A structured mesh of right triangles for tests: analytic geometry, known
 // element size, no mesher involved.
 #include <algorithm>
+#include <random>
 
 #include "fdem/mesh/mesh.hpp"
 
@@ -39,6 +40,21 @@ inline Mesh structured_rectangle(double width, double height, int nx, int ny) {
   side("left", [&](int k) { return node(0, k); }, ny);
   side("right", [&](int k) { return node(nx, k); }, ny);
   return m;
+}
+
+/// The nodes of `m` off its bounding box moved by up to `amount` [m] in x
+/// and y (uniform, from `seed`): no two elements alike, no right triangle.
+inline void jitter_interior(Mesh& m, double amount, unsigned seed) {
+  const auto [x0, x1] = std::minmax_element(m.x.begin(), m.x.end());
+  const auto [y0, y1] = std::minmax_element(m.y.begin(), m.y.end());
+  const double left = *x0, right = *x1, bottom = *y0, top = *y1;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-amount, amount);
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    if (m.x[n] == left || m.x[n] == right || m.y[n] == bottom || m.y[n] == top) continue;
+    m.x[n] += jitter(rng);
+    m.y[n] += jitter(rng);
+  }
 }
 
 }  // namespace fdem::test

@@ -22,15 +22,7 @@ namespace {
 /// is not helped by symmetry.
 Mesh irregular_square() {
   Mesh m = test::structured_rectangle(1e-2, 1e-2, 8, 8);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.2e-2 / 8, 0.2e-2 / 8);
-  for (std::size_t n = 0; n < m.node_count(); ++n) {
-    const bool edge = m.x[n] == 0 || m.y[n] == 0 || m.x[n] > 0.99e-2 || m.y[n] > 0.99e-2;
-    if (!edge) {
-      m.x[n] += jitter(rng);
-      m.y[n] += jitter(rng);
-    }
-  }
+  test::jitter_interior(m, 0.2e-2 / 8, 7);
   return m;
 }
 

@@ -25,15 +25,7 @@ namespace {
 /// so that no two elements have the same geometry.
 Mesh jittered_plate() {
   Mesh m = test::structured_rectangle(1e-2, 2e-2, 40, 80);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> jitter(-0.05e-3, 0.05e-3);
-  for (std::size_t n = 0; n < m.node_count(); ++n) {
-    const bool edge = m.x[n] == 0 || m.y[n] == 0 || m.x[n] > 0.999e-2 || m.y[n] > 1.999e-2;
-    if (!edge) {
-      m.x[n] += jitter(rng);
-      m.y[n] += jitter(rng);
-    }
-  }
+  test::jitter_interior(m, 0.05e-3, 11);
   return m;
 }
 

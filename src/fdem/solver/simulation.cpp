@@ -252,7 +252,8 @@ void Simulation::apply_split(DomainSplit split) {
 
 void Simulation::balance_ranks() {
   const std::vector<double>& values = rank_values_.values;
-  std::vector<double> seconds(std::size_t(domain_.ranks));
+  std::vector<double>& seconds = rank_seconds_;  // reused: no allocation a step
+  seconds.resize(std::size_t(domain_.ranks));
   double move_seconds = 0;
   for (std::size_t r = 0; r < seconds.size(); ++r) {
     seconds[r] = values[timing_values_ + 2 * r];
