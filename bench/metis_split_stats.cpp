@@ -58,7 +58,8 @@ Loads loads_of(const fdem::Mesh& mesh, const std::vector<int>& element_rank, int
   // (rank, element) for every element a rank computes, (rank, node) for
   // every node it receives: collected, then sorted and counted.
   std::vector<std::pair<int, std::size_t>> computed, received;
-  std::vector<std::vector<uint8_t>> peer(std::size_t(ranks), std::vector<uint8_t>(std::size_t(ranks), 0));
+  std::vector<std::vector<uint8_t>> peer(std::size_t(ranks),
+                                         std::vector<uint8_t>(std::size_t(ranks), 0));
   for (std::size_t k = 0; k < elements; ++k) {
     int who[4] = {element_rank[k], -1, -1, -1};
     int count = 1;
@@ -72,7 +73,8 @@ Loads loads_of(const fdem::Mesh& mesh, const std::vector<int>& element_rank, int
         const int owner = node_rank[std::size_t(n)];
         if (owner == who[i]) continue;
         received.emplace_back(who[i], std::size_t(n));
-        peer[std::size_t(who[i])][std::size_t(owner)] = peer[std::size_t(owner)][std::size_t(who[i])] = 1;
+        peer[std::size_t(who[i])][std::size_t(owner)] =
+            peer[std::size_t(owner)][std::size_t(who[i])] = 1;
       }
     }
   }
@@ -109,7 +111,8 @@ Loads loads_of(const fdem::Mesh& mesh, const std::vector<int>& element_rank, int
   edges.reserve(3 * elements);
   for (std::size_t k = 0; k < elements; ++k)
     for (int a = 0; a < 3; ++a) {
-      const int32_t p = mesh.triangles[k][std::size_t(a)], q = mesh.triangles[k][std::size_t((a + 1) % 3)];
+      const int32_t p = mesh.triangles[k][std::size_t(a)],
+                    q = mesh.triangles[k][std::size_t((a + 1) % 3)];
       edges.push_back({{std::min(p, q), std::max(p, q)}, element_rank[k]});
     }
   std::sort(edges.begin(), edges.end());
@@ -126,10 +129,12 @@ std::vector<int> metis_ranks(const fdem::Mesh& mesh, int ranks) {
   std::vector<idx_t> eptr(elements + 1), eind(3 * elements);
   for (std::size_t k = 0; k < elements; ++k) {
     eptr[k] = idx_t(3 * k);
-    for (int a = 0; a < 3; ++a) eind[3 * k + std::size_t(a)] = idx_t(mesh.triangles[k][std::size_t(a)]);
+    for (int a = 0; a < 3; ++a)
+      eind[3 * k + std::size_t(a)] = idx_t(mesh.triangles[k][std::size_t(a)]);
   }
   eptr[elements] = idx_t(3 * elements);
-  idx_t ne = idx_t(elements), nn = idx_t(mesh.node_count()), ncommon = 2, nparts = ranks, objval = 0;
+  idx_t ne = idx_t(elements), nn = idx_t(mesh.node_count()), ncommon = 2, nparts = ranks,
+        objval = 0;
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_OBJTYPE] = METIS_OBJTYPE_VOL;
@@ -137,17 +142,19 @@ std::vector<int> metis_ranks(const fdem::Mesh& mesh, int ranks) {
   options[METIS_OPTION_SEED] = 1;
   options[METIS_OPTION_UFACTOR] = 1;  // 0.1% imbalance, where 3% is the default: the bands are even
   std::vector<idx_t> epart(elements), npart(mesh.node_count());
-  const int status = METIS_PartMeshDual(&ne, &nn, eptr.data(), eind.data(), nullptr, nullptr,
-                                        &ncommon, &nparts, nullptr, options, &objval, epart.data(),
-                                        npart.data());
-  if (status != METIS_OK) throw std::runtime_error("METIS_PartMeshDual failed, status " + std::to_string(status));
+  const int status =
+      METIS_PartMeshDual(&ne, &nn, eptr.data(), eind.data(), nullptr, nullptr, &ncommon, &nparts,
+                         nullptr, options, &objval, epart.data(), npart.data());
+  if (status != METIS_OK)
+    throw std::runtime_error("METIS_PartMeshDual failed, status " + std::to_string(status));
   return {epart.begin(), epart.end()};
 }
 
 void print_row(int r, std::size_t elements, std::size_t parts, const Loads& l,
                std::size_t values_bytes, std::size_t shared, const char* name) {
   // The other ranks' values: what RankValues brings a rank (its own aside).
-  const std::size_t received = 32 * l.most_received_nodes + values_bytes * std::size_t(r - 1) / std::size_t(r);
+  const std::size_t received =
+      32 * l.most_received_nodes + values_bytes * std::size_t(r - 1) / std::size_t(r);
   std::printf("%5d %9zu %6zu %10.4f %13.4f %15zu %6d %7zu %12zu %11zu %10zu %9ld %6s\n", r,
               elements, parts, l.owned_over_mean, l.computed_over_mean, received, l.most_peers,
               shared, l.most_shared_owned, l.halo_nodes, values_bytes, l.edge_cut, name);
@@ -159,7 +166,8 @@ int main(int argc, char** argv) {
   const fdem::bench::SplitToolArgs args = fdem::bench::split_tool_args(argc, argv);
   if (args.ranks.empty() ||
       std::any_of(args.ranks.begin(), args.ranks.end(), [](int r) { return r < 2; })) {
-    std::fprintf(stderr, "usage: metis_split_stats CASE [--set key=value ...] -- R1 R2 ... (each >= 2)\n");
+    std::fprintf(stderr,
+                 "usage: metis_split_stats CASE [--set key=value ...] -- R1 R2 ... (each >= 2)\n");
     return 2;
   }
   try {
@@ -174,7 +182,8 @@ int main(int argc, char** argv) {
       sim.enable_domain(0, r);
       const fdem::DomainSplit& d = sim.domain();
       std::vector<int32_t> shared;
-      for (const auto& nodes : d.shared_nodes) shared.insert(shared.end(), nodes.begin(), nodes.end());
+      for (const auto& nodes : d.shared_nodes)
+        shared.insert(shared.end(), nodes.begin(), nodes.end());
       std::vector<int> bands(mesh.element_count());
       for (std::size_t p = 0; p < d.part_owner.size(); ++p)
         for (std::size_t k = set.part_begin[p]; k < set.part_begin[p + 1]; ++k)

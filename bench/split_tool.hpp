@@ -30,9 +30,12 @@ inline SplitToolArgs split_tool_args(int argc, char** argv) {
   bool after_dash = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--") after_dash = true;
-    else if (after_dash) a.ranks.push_back(std::atoi(arg.c_str()));
-    else if (arg == "--set" && i + 1 < argc) a.overrides.push_back(argv[++i]);
+    if (arg == "--")
+      after_dash = true;
+    else if (after_dash)
+      a.ranks.push_back(std::atoi(arg.c_str()));
+    else if (arg == "--set" && i + 1 < argc)
+      a.overrides.push_back(argv[++i]);
   }
   return a;
 }
@@ -43,7 +46,8 @@ struct SplitToolModel {
   SplitToolModel(const SplitToolArgs& a, const std::string& tool)
       : c(read_case(a.case_file, a.overrides, &resolved)),
         sim(std::make_unique<Simulation>(build_simulation_parts(c, build_mesh(c)), exec)),
-        probes(build_probes(c, *sim, (std::filesystem::temp_directory_path() / ("fdem_" + tool)).string())) {}
+        probes(build_probes(
+            c, *sim, (std::filesystem::temp_directory_path() / ("fdem_" + tool)).string())) {}
 
   std::string resolved;
   Case c;

@@ -2,15 +2,14 @@
 // truncated, flipped, of another version or of another case is refused.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "fdem/core/checksum.hpp"
 #include "fdem/core/error.hpp"
 #include "fdem/io/binary_stream.hpp"
 #include "fdem/io/checkpoint.hpp"
-
 #include "support/run_fdem.hpp"
 
 namespace {

@@ -58,9 +58,9 @@ TEST(ElementSubset, EachElementIsTheWholeSetsBitForBit) {
   // A part, a run of groups inside another part (as a ghost run is), and
   // the set's last part, which ends off a multiple of 8.
   const std::size_t last = whole.part_count() - 1;
-  const std::vector<std::size_t> runs = {whole.part_begin[2], whole.part_begin[3],
+  const std::vector<std::size_t> runs = {whole.part_begin[2],      whole.part_begin[3],
                                          whole.part_begin[6] + 16, whole.part_begin[6] + 48,
-                                         whole.part_begin[last], whole.size()};
+                                         whole.part_begin[last],   whole.size()};
   ElementSet sub;
   element_subset(whole, m.x, m.y, runs, sub);
   ASSERT_EQ(sub.part_count(), 3u);
@@ -86,10 +86,15 @@ TEST(ElementSubset, EachElementIsTheWholeSetsBitForBit) {
   std::vector<std::vector<uint32_t>> expected(m.node_count());
   for (std::size_t e = 0; e < sub.size(); ++e)
     for (std::size_t a = 0; a < 3; ++a)
-      expected[(a == 0 ? sub.d0[e] : a == 1 ? sub.d1[e] : sub.d2[e]) / 2].push_back(corner_slot(e, a));
+      expected[(a == 0   ? sub.d0[e]
+                : a == 1 ? sub.d1[e]
+                         : sub.d2[e]) /
+               2]
+          .push_back(corner_slot(e, a));
   for (std::size_t n = 0; n < m.node_count(); ++n) {
     std::vector<uint32_t> listed;
-    for (uint32_t i = kRowSlots * sub.node_row_begin[n]; i < kRowSlots * sub.node_row_begin[n + 1]; ++i)
+    for (uint32_t i = kRowSlots * sub.node_row_begin[n]; i < kRowSlots * sub.node_row_begin[n + 1];
+         ++i)
       if (sub.node_slots[i] != sub.zero_slot()) listed.push_back(sub.node_slots[i]);
     EXPECT_EQ(listed, expected[n]) << "node " << n;
   }
@@ -173,7 +178,8 @@ TEST(ElementSubset, APassOfMoreThanMaxParts) {
   ASSERT_EQ(whole.part_count(), kMaxParts);
   std::vector<std::size_t> halves;
   for (std::size_t p = 0; p < whole.part_count(); ++p) {
-    const std::size_t b = whole.part_begin[p], e = whole.part_begin[p + 1], mid = b + (e - b) / 16 * 8;
+    const std::size_t b = whole.part_begin[p], e = whole.part_begin[p + 1],
+                      mid = b + (e - b) / 16 * 8;
     halves.insert(halves.end(), {b, mid, mid, e});
   }
   ElementSet cut;

@@ -60,7 +60,8 @@ class ElementForces final : public BulkForceTerm {
     if (!domain_) return first_inverted_element(elements(), u);
     for (std::size_t p = 0; p < whole_.part_count(); ++p) {
       const ElementSet part = part_set(p);
-      if (const long k = first_inverted_element(part, u); k >= 0) return long(part.mesh_element(std::size_t(k)));
+      if (const long k = first_inverted_element(part, u); k >= 0)
+        return long(part.mesh_element(std::size_t(k)));
     }
     return -1;
   }
@@ -70,7 +71,8 @@ class ElementForces final : public BulkForceTerm {
     std::vector<double> part_stress;
     for (std::size_t p = 0; p < whole_.part_count(); ++p) {
       element_stresses<Law>(part_set(p), constants_, u, v, part_stress);
-      std::copy(part_stress.begin(), part_stress.end(), out.begin() + long(3 * whole_.part_begin[p]));
+      std::copy(part_stress.begin(), part_stress.end(),
+                out.begin() + long(3 * whole_.part_begin[p]));
     }
   }
   const StableStep& stable_step() const override { return stable_; }
@@ -78,8 +80,7 @@ class ElementForces final : public BulkForceTerm {
     domain_ = domain;
     if (whole_.part_begin.empty()) {  // the whole mesh's set was built: its connectivity kept
       whole_ = std::move(set_);
-      for (auto* v : {&whole_.g00, &whole_.g01, &whole_.g10, &whole_.g11, &whole_.area0})
-        *v = {};
+      for (auto* v : {&whole_.g00, &whole_.g01, &whole_.g10, &whole_.g11, &whole_.area0}) *v = {};
       whole_.node_row_begin = {};
       whole_.node_slots = {};
     }
@@ -97,13 +98,15 @@ class ElementForces final : public BulkForceTerm {
     std::size_t ghost = 0;
     const auto add_ghosts_before = [&](std::size_t end) {
       for (; ghost < domain->ghost_runs() && domain->ghost_bounds[2 * ghost] < end; ++ghost) {
-        runs.insert(runs.end(), {domain->ghost_bounds[2 * ghost], domain->ghost_bounds[2 * ghost + 1]});
+        runs.insert(runs.end(),
+                    {domain->ghost_bounds[2 * ghost], domain->ghost_bounds[2 * ghost + 1]});
         part_index_.push_back(-1);
       }
     };
     for (const long p : domain->parts) {
       add_ghosts_before(whole_.part_begin[std::size_t(p)]);
-      runs.insert(runs.end(), {whole_.part_begin[std::size_t(p)], whole_.part_begin[std::size_t(p) + 1]});
+      runs.insert(runs.end(),
+                  {whole_.part_begin[std::size_t(p)], whole_.part_begin[std::size_t(p) + 1]});
       part_index_.push_back(p);
     }
     add_ghosts_before(whole_.size());

@@ -438,19 +438,18 @@ std::string simd_variant() {
 
 template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
-                                  const double* u, const double* v, double* slots,
-                                  bool with_energy, ThreadTeam& team, WorkSplit& split,
-                                  FunctionRef<void()> alongside, std::span<const long> part_index,
-                                  std::span<double> part_sums) {
+                                  const double* u, const double* v, double* slots, bool with_energy,
+                                  ThreadTeam& team, WorkSplit& split, FunctionRef<void()> alongside,
+                                  std::span<const long> part_index, std::span<double> part_sums) {
   const Viscosity viscosity = viscosity_of(constants);
   if (viscosity == Viscosity::split)
     return assemble<Law, Viscosity::split>(elements, constants, u, v, slots, with_energy, team,
                                            split, alongside, part_index, part_sums);
   if (viscosity == Viscosity::isotropic)
-    return assemble<Law, Viscosity::isotropic>(elements, constants, u, v, slots, with_energy,
-                                               team, split, alongside, part_index, part_sums);
-  return assemble<Law, Viscosity::none>(elements, constants, u, v, slots, with_energy, team,
-                                        split, alongside, part_index, part_sums);
+    return assemble<Law, Viscosity::isotropic>(elements, constants, u, v, slots, with_energy, team,
+                                               split, alongside, part_index, part_sums);
+  return assemble<Law, Viscosity::none>(elements, constants, u, v, slots, with_energy, team, split,
+                                        alongside, part_index, part_sums);
 }
 
 template <class Law>
@@ -472,15 +471,13 @@ void element_stresses(const ElementSet& elements, const ElasticConstants& consta
 }
 
 template ElementPass element_corner_forces<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
-                                                       const double*, const double*, double*,
-                                                       bool, ThreadTeam&, WorkSplit&,
-                                                       FunctionRef<void()>, std::span<const long>,
-                                                       std::span<double>);
+                                                       const double*, const double*, double*, bool,
+                                                       ThreadTeam&, WorkSplit&, FunctionRef<void()>,
+                                                       std::span<const long>, std::span<double>);
 template ElementPass element_corner_forces<LinearLaw>(const ElementSet&, const ElasticConstants&,
-                                                      const double*, const double*, double*,
-                                                      bool, ThreadTeam&, WorkSplit&,
-                                                      FunctionRef<void()>, std::span<const long>,
-                                                      std::span<double>);
+                                                      const double*, const double*, double*, bool,
+                                                      ThreadTeam&, WorkSplit&, FunctionRef<void()>,
+                                                      std::span<const long>, std::span<double>);
 template void element_stresses<MunjizaLaw>(const ElementSet&, const ElasticConstants&,
                                            const double*, const double*, std::vector<double>&);
 template void element_stresses<LinearLaw>(const ElementSet&, const ElasticConstants&,

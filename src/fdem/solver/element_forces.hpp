@@ -45,9 +45,8 @@ struct ElementPass {
 /// (material/element_laws.hpp).
 template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
-                                  const double* u, const double* v, double* slots,
-                                  bool with_energy, ThreadTeam& team, WorkSplit& split,
-                                  FunctionRef<void()> alongside,
+                                  const double* u, const double* v, double* slots, bool with_energy,
+                                  ThreadTeam& team, WorkSplit& split, FunctionRef<void()> alongside,
                                   std::span<const long> part_index = {},
                                   std::span<double> part_sums = {});
 

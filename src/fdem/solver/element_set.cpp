@@ -9,8 +9,9 @@ std::size_t part_count_for(std::size_t elements) {
 }
 
 std::size_t ElementSet::mesh_element(std::size_t k) const {
-  const std::size_t p =
-      std::size_t(std::upper_bound(part_begin.begin(), part_begin.end() - 1, k) - part_begin.begin()) - 1;
+  const std::size_t p = std::size_t(std::upper_bound(part_begin.begin(), part_begin.end() - 1, k) -
+                                    part_begin.begin()) -
+                        1;
   return part_first[p] + (k - part_begin[p]);
 }
 

@@ -50,8 +50,9 @@ struct ElementSet {
   /// triangle part_first[p] + k - part_begin[p] (part_begin itself for a
   /// set of the whole mesh).
   std::vector<std::size_t> part_first;
-  std::size_t nodes = 0;                 ///< node count of the mesh
-  std::vector<uint32_t> node_row_begin;  ///< node n's rows are [b[n], b[n+1]); none without a corner
+  std::size_t nodes = 0;  ///< node count of the mesh
+  std::vector<uint32_t>
+      node_row_begin;  ///< node n's rows are [b[n], b[n+1]); none without a corner
   std::vector<uint32_t> node_slots;      ///< kRowSlots offsets of corner (x, y) pairs per row
 
   std::size_t size() const { return d0.size(); }
