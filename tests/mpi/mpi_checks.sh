@@ -193,7 +193,11 @@ balance_follows_speed)
 import json, sys
 p = json.load(open(sys.argv[1]))["parallel"]
 print(p["balance"], p["balance_moves"], *p["owned_elements"])' "$WORK/$1/summary.json"; }
-  CRACK=(--set "geometry.cracks.0.center=[4e-3, 3.6e-3]")
+  # Three times the case's 6 us (5,145 steps): a move must pay for itself
+  # over the steps left against the first split's time on the slowest rank,
+  # and on this oversubscribed machine a rank descheduled during that split
+  # made it a few ms, more than 1,715 steps' saving (1 run in 14 by hand).
+  CRACK=(--set "geometry.cracks.0.center=[4e-3, 3.6e-3]" --set time.duration=18e-6)
   serial one "${CRACK[@]}"
   FDEM_RANK_SLOWDOWN=1:3 ranks 2 two "${CRACK[@]}" || fail "2 ranks: exit $?"
   FDEM_RANK_SLOWDOWN=0:3,2:2 ranks 3 three "${CRACK[@]}" || fail "3 ranks: exit $?"

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <map>
 #include <random>
 #include <set>
 
@@ -54,6 +56,29 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
   }
   const DomainSplit& first = all.front();
   std::set<int32_t> shared_set(shared.nodes.begin(), shared.nodes.end());
+  // Beyond kDirectRanks the nodes of a halo message of at most
+  // kSmallHaloNodes are shared too: found here from each rank's ghost
+  // nodes by brute force (the other ranks' nodes of the elements it
+  // computes: its parts' and those of a node it owns).
+  if (ranks > kDirectRanks && !shared.every) {
+    const std::vector<int>& owner = first.node_owner;
+    std::vector<std::map<int, std::vector<int32_t>>> from(static_cast<std::size_t>(ranks));
+    for (int r = 0; r < ranks; ++r) {
+      std::set<int32_t> ghosts;
+      for (std::size_t k = 0; k < set.size(); ++k) {
+        bool computed = first.part_owner[std::size_t(part[k])] == r;
+        for (int a = 0; a < 3; ++a) computed |= owner[node_of(set, k, a)] == r;
+        if (computed)
+          for (int a = 0; a < 3; ++a)
+            if (const auto n = int32_t(node_of(set, k, a)); owner[std::size_t(n)] != r) ghosts.insert(n);
+      }
+      for (const int32_t n : ghosts)
+        if (!shared_set.count(n)) from[std::size_t(r)][owner[std::size_t(n)]].push_back(n);
+    }
+    for (const auto& by_owner : from)
+      for (const auto& [q, nodes] : by_owner)
+        if (nodes.size() <= kSmallHaloNodes) shared_set.insert(nodes.begin(), nodes.end());
+  }
   const auto is_shared = [&](int32_t n) { return shared.every || shared_set.count(n) > 0; };
   std::size_t halo = 0;
   for (int r = 0; r < ranks; ++r) {
@@ -90,7 +115,7 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
       EXPECT_EQ(d.shared_counts[std::size_t(q)], d.shared_in_halo ? 0 : int(4 * mine.size()));
     }
     EXPECT_EQ(listed, set.nodes);
-    EXPECT_EQ(shared_listed, shared.every ? set.nodes : shared.nodes.size());
+    EXPECT_EQ(shared_listed, shared.every ? set.nodes : shared_set.size());
     // Its parts: those it owns.
     std::vector<long> owned_parts;
     for (long p = 0; p < long(set.part_count()); ++p)
@@ -262,6 +287,42 @@ TEST(DomainSplit, SharedNodesLeaveTheHaloAndComeFromTheirOwners) {
         EXPECT_TRUE(d.peers.empty());
       }
     }
+  }
+}
+
+// A node appended after the spatial order (as a crack's split appends its
+// upper face's) and used by an element in the middle of the plate lands in
+// the last node block, the top band's: the top rank computes that element
+// and the middle rank needs the node, each a halo of a node or two from a
+// rank far off. Beyond kDirectRanks such small messages go with the shared
+// nodes (kSmallHaloNodes), so every rank's peers are its band neighbours;
+// up to kDirectRanks every rank is a peer anyway.
+TEST(DomainSplit, AFewNodesFromAFarRankComeWithTheSharedNodes) {
+  // 40 x 80 squares: a part (400 elements, 5 rows) is taller than a node
+  // block and the ghost layer, so that band neighbours are the only peers.
+  Mesh m = test::structured_rectangle(1.0, 2.0, 40, 80);
+  const std::size_t middle = m.triangles.size() / 2;
+  m.x.push_back(m.x[std::size_t(m.triangles[middle][0])]);
+  m.y.push_back(m.y[std::size_t(m.triangles[middle][0])]);
+  m.triangles[middle][0] = int32_t(m.node_count() - 1);
+  const ElementSet set = make_element_set(m, 16);
+  for (int ranks : {kDirectRanks, kDirectRanks + 4, 16}) {
+    SCOPED_TRACE(ranks);
+    check_split(set, ranks);
+    bool far_halo = false;  // without the rule: a rank receives from a far one
+    for (int r = 0; r < ranks; ++r) {
+      const DomainSplit d = split_domain(set, r, ranks, kNodeBlock);
+      if (ranks <= kDirectRanks) continue;
+      for (const int q : d.peers) EXPECT_LE(std::abs(q - r), 1) << "rank " << r << " peer " << q;
+      const int top = d.node_owner.back(), mid = d.part_owner[8];
+      far_halo |= std::abs(top - mid) > 1;
+      if (r == 0) {
+        EXPECT_TRUE(std::binary_search(d.shared_nodes[std::size_t(top)].begin(),
+                                       d.shared_nodes[std::size_t(top)].end(),
+                                       int32_t(m.node_count() - 1)));
+      }
+    }
+    if (ranks > kDirectRanks) EXPECT_TRUE(far_halo) << "the plate no longer makes the case";
   }
 }
 

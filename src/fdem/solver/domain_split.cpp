@@ -122,12 +122,7 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
     d.owned_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
   std::vector<char> is_shared(set.nodes, shared.every ? 1 : 0);
   for (const int32_t n : shared.nodes) is_shared[std::size_t(n)] = 1;
-  d.shared_nodes.assign(std::size_t(ranks), {});
-  for (std::size_t n = 0; n < set.nodes; ++n)
-    if (is_shared[n]) d.shared_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
   d.shared_in_halo = ranks <= kDirectRanks;
-  for (const auto& nodes : d.shared_nodes)
-    d.shared_counts.push_back(d.shared_in_halo ? 0 : int(4 * nodes.size()));
   // Each rank's ghost elements: the other ranks' elements of a node it
   // owns, by group of 8 (part boundaries fall on groups, so a group is in
   // one part); its ghost nodes: the other ranks' nodes of its parts'
@@ -157,6 +152,28 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   }
+  // Beyond kDirectRanks, the ghost nodes of a halo message of at most
+  // kSmallHaloNodes go with the shared nodes instead (see the header).
+  if (!d.shared_in_halo) {
+    std::vector<std::size_t> halo_of(rank_count * rank_count, 0);  ///< [r][q]: r's from q
+    const auto pair_of = [&](uint64_t k) {
+      const auto n = std::size_t(k & 0xffffffffu);
+      return std::size_t(k >> 32) * rank_count + std::size_t(d.node_owner[n]);
+    };
+    for (const uint64_t k : ghost_nodes)
+      if (!is_shared[std::size_t(k & 0xffffffffu)]) ++halo_of[pair_of(k)];
+    std::vector<std::size_t> small;
+    for (const uint64_t k : ghost_nodes) {
+      const auto n = std::size_t(k & 0xffffffffu);
+      if (!is_shared[n] && halo_of[pair_of(k)] <= kSmallHaloNodes) small.push_back(n);
+    }
+    for (const std::size_t n : small) is_shared[n] = 1;
+  }
+  d.shared_nodes.assign(rank_count, {});
+  for (std::size_t n = 0; n < set.nodes; ++n)
+    if (is_shared[n]) d.shared_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
+  for (const auto& nodes : d.shared_nodes)
+    d.shared_counts.push_back(d.shared_in_halo ? 0 : int(4 * nodes.size()));
   std::vector<std::vector<int32_t>> send(rank_count), recv(rank_count);
   std::vector<char> receives_from(rank_count * rank_count, 0);  ///< [r][q]: r receives from q
   auto group_at = ghost_groups.begin();

@@ -57,6 +57,16 @@
 
 namespace fdem {
 
+/// Beyond kDirectRanks, where the shared nodes travel in an Allgatherv, a
+/// halo message of at most this many nodes goes in that Allgatherv instead:
+/// a message costs about 1.5 us of latency on InfiniBand, 16 nodes' 512
+/// bytes in every rank's gather 0.04 us (at 12 GB/s). It removes the peer
+/// that the crack's nodes, appended after the spatial order, give a node
+/// block that runs on from the plate's top row into them (3 nodes from
+/// the crack's rank to the top rank at 32 ranks of the million-element
+/// plate: docs/performance.md, "METIS against the bands").
+constexpr std::size_t kSmallHaloNodes = 16;
+
 /// The nodes whose u and v a rank's terms and observers read besides its
 /// own elements': sorted, unique; `every` for all of them.
 struct SharedNodes {
@@ -116,8 +126,9 @@ struct DomainSplit {
 };
 
 /// The split of `set` (nodes in blocks of `node_block`) among `ranks` ranks,
-/// as rank `rank` sees it, with the nodes `shared` to every rank: every rank
-/// computes the same split from the same arguments. `part_owner` gives
+/// as rank `rank` sees it, with the nodes `shared` to every rank (and,
+/// beyond kDirectRanks, those of the small halo messages: kSmallHaloNodes):
+/// every rank computes the same split from the same arguments. `part_owner` gives
 /// each part's rank (ascending with the part, as part_owners_by_speed
 /// makes them); empty: balanced by element count.
 DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,

@@ -210,10 +210,14 @@ void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
   shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
   balance_ = RankBalance(ranks, follow_speeds);
   const auto start = Clock::now();
-  apply_split(split_domain(bulk_->topology(), rank, ranks, Leapfrog::kNodeBlock, shared_));
+  DomainSplit split = split_domain(bulk_->topology(), rank, ranks, Leapfrog::kNodeBlock, shared_);
   // What a move will cost, before the first: about this split's time (a
-  // move adds only the few nodes it brings).
+  // move adds the few nodes it brings and rebuilds the rank's element data
+  // in the buffers of the last split). apply_split is left out: it builds
+  // that data in fresh memory here, page faults that a move does not pay
+  // (170 ms for half the million elements, where a move's rebuild takes 8).
   move_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
+  apply_split(std::move(split));
   if (rank > 0) observers_.clear();  // rank 0's observers write the outputs
 }
 
