@@ -70,7 +70,8 @@ void check_split(const ElementSet& set, int ranks, const SharedNodes& shared = {
         for (int a = 0; a < 3; ++a) computed |= owner[node_of(set, k, a)] == r;
         if (computed)
           for (int a = 0; a < 3; ++a)
-            if (const auto n = int32_t(node_of(set, k, a)); owner[std::size_t(n)] != r) ghosts.insert(n);
+            if (const auto n = int32_t(node_of(set, k, a)); owner[std::size_t(n)] != r)
+              ghosts.insert(n);
       }
       for (const int32_t n : ghosts)
         if (!shared_set.count(n)) from[std::size_t(r)][owner[std::size_t(n)]].push_back(n);

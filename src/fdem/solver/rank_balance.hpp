@@ -70,7 +70,7 @@ class RankBalance {
   /// if the move pays: the slowest rank's element pass, predicted from the
   /// costs, gets shorter by at least kBalanceMinGain, and the time saved
   /// over the steps left is more than twice `move_seconds` (what the last
-  /// move took on the slowest rank; before any, the first split's time).
+  /// move took on the slowest rank; before any, the first split_domain's time).
   /// But a look right after a move first judges it: unless the slowest
   /// rank's pass as measured got shorter by kBalanceMinGain / 2 or more,
   /// the owners before it come back (a move back, judged no further).

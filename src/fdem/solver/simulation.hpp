@@ -281,7 +281,7 @@ class Simulation {
   SharedNodes shared_;       ///< the nodes every rank receives (enable_domain)
   RankBalance balance_;      ///< the ranks' costs under a domain split, and their moves
   std::vector<double> rank_seconds_;  ///< each rank's element pass of the step (balance_ranks)
-  double move_seconds_ = 0;  ///< this rank's last move of the parts, or first split [s]
+  double move_seconds_ = 0;  ///< this rank's last move of the parts, or its first split_domain [s]
   std::size_t balance_moves_ = 0;
   double balance_seconds_ = 0;
   RunWish run_wish_, agreed_wish_;
