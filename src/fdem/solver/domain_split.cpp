@@ -162,12 +162,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
     };
     for (const uint64_t k : ghost_nodes)
       if (!is_shared[std::size_t(k & 0xffffffffu)]) ++halo_of[pair_of(k)];
-    std::vector<std::size_t> small;
-    for (const uint64_t k : ghost_nodes) {
-      const auto n = std::size_t(k & 0xffffffffu);
-      if (!is_shared[n] && halo_of[pair_of(k)] <= kSmallHaloNodes) small.push_back(n);
-    }
-    for (const std::size_t n : small) is_shared[n] = 1;
+    for (const uint64_t k : ghost_nodes)  // the counts are taken: marking as we go is safe
+      if (halo_of[pair_of(k)] <= kSmallHaloNodes) is_shared[std::size_t(k & 0xffffffffu)] = 1;
   }
   d.shared_nodes.assign(rank_count, {});
   for (std::size_t n = 0; n < set.nodes; ++n)

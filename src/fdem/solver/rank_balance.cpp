@@ -11,12 +11,15 @@ void RankBalance::observe(const std::vector<double>& seconds, const DomainSplit&
   }
 }
 
-double RankBalance::slowest(const ElementSet& set, const std::vector<int>& part_owner) const {
-  const std::vector<std::size_t> owned = owned_element_counts(set, part_owner, int(cost_.size()));
+double RankBalance::slowest_of(const std::vector<std::size_t>& elements) const {
   double worst = 0;
   for (std::size_t r = 0; r < cost_.size(); ++r)
-    worst = std::max(worst, cost_[r] * double(owned[r]));
+    worst = std::max(worst, cost_[r] * double(elements[r]));
   return worst;
+}
+
+double RankBalance::slowest(const ElementSet& set, const std::vector<int>& part_owner) const {
+  return slowest_of(owned_element_counts(set, part_owner, int(cost_.size())));
 }
 
 std::vector<int> RankBalance::look(const ElementSet& set, const DomainSplit& split,
@@ -54,10 +57,9 @@ std::vector<int> RankBalance::look(const ElementSet& set, const DomainSplit& spl
 }
 
 double RankBalance::measured_slowest(const DomainSplit& split) const {
-  double worst = 0;
-  for (std::size_t r = 0; r < cost_.size(); ++r)
-    worst = std::max(worst, cost_[r] * double(split.loads[r].computed_elements));
-  return worst;
+  std::vector<std::size_t> computed;
+  for (const RankLoad& load : split.loads) computed.push_back(load.computed_elements);
+  return slowest_of(computed);
 }
 
 std::vector<int> RankBalance::paying_move(const ElementSet& set, const DomainSplit& split,

@@ -83,6 +83,9 @@ class RankBalance {
   const std::vector<double>& costs() const { return cost_; }
 
  private:
+  /// The slowest rank's element pass at the costs for `elements` a rank [s].
+  double slowest_of(const std::vector<std::size_t>& elements) const;
+
   /// The slowest rank's element pass with the parts of `part_owner` [s].
   double slowest(const ElementSet& set, const std::vector<int>& part_owner) const;
 
