@@ -11,6 +11,7 @@
 
 #include "fdem/contact/broad_phase.hpp"
 #include "fdem/contact/contact.hpp"
+#include "fdem/contact/contact_forces.hpp"
 #include "fdem/contact/discrete_elements.hpp"
 #include "fdem/contact/friction_history.hpp"
 #include "fdem/core/error.hpp"
@@ -748,6 +749,60 @@ TEST(Contact, MovesKeepTheState) {
   Contact b = std::move(a);
   EXPECT_EQ(b.couple_count(), couples);
   EXPECT_FALSE(b.add_forces(u.data(), v.data(), 1e-9, f.data(), team()).rebuilt);
+}
+
+// Under a domain split only rank 0 and the owners of surface nodes sum the
+// couples; a rank that owns none reports zeros, leaves its f alone, and
+// takes rank 0's totals in the exchange after the kick (the rank values),
+// so that every rank's energy accounting, and with it the runaway check,
+// sees one process's numbers.
+TEST(ContactForces, ARankWithoutSurfaceNodesTakesRankZerosTotals) {
+  const Mesh m = crack_blocks(4e-3, 1e-3, 8, 2, 0.0, 0.2, 3);
+  const ContactParams spec = spec_of(3, 0.3);
+  NodalState state;
+  state.owned = m.node_count();
+  state.u.assign(2 * m.node_count(), 0.0);
+  // The upper block (its nodes after the lower block's 9 x 3) pressed in.
+  for (std::size_t n = 27; n < m.node_count(); ++n) state.u[2 * n + 1] = -2e-9;
+  state.v.assign(state.u.size(), 0.0);
+  state.u_next = state.u;
+  state.f.assign(state.u.size(), 0.0);
+  const StepContext step{0, 0.0, 1e-9, true, &team()};
+
+  ContactForces whole(Contact(m, spec));
+  whole.add_forces(step, state);
+  const std::vector<double> whole_f = state.f;
+  StepEnergy one;
+  whole.add_energy(step, state, one);
+  ASSERT_GT(one.contact, 0.0);
+
+  DomainSplit split;
+  split.ranks = 2;
+  split.node_owner.assign(m.node_count(), 0);  // rank 1 owns no node
+  std::vector<ContactForces> ranks;
+  std::vector<double> values;
+  for (int r = 0; r < 2; ++r) {
+    split.rank = r;
+    ranks.emplace_back(Contact(m, spec));
+    ranks[r].set_domain(split);
+    state.f.assign(state.u.size(), 0.0);
+    ranks[r].add_forces(step, state);
+    if (r == 0) EXPECT_EQ(state.f, whole_f);
+    if (r == 1) EXPECT_EQ(state.f, std::vector<double>(state.u.size(), 0.0));
+    std::vector<double> mine(ranks[r].values_per_rank());
+    ranks[r].put_rank_values(state, mine);
+    values.insert(values.end(), mine.begin(), mine.end());
+  }
+  StepEnergy before;
+  ranks[1].add_energy(step, state, before);
+  EXPECT_EQ(before.contact, 0.0);  // rank 1 summed nothing
+  for (ContactForces& t : ranks) {
+    t.take_rank_values(values);
+    StepEnergy e;
+    t.add_energy(step, state, e);
+    EXPECT_EQ(e.contact, one.contact);
+    EXPECT_EQ(e.friction, one.friction);
+  }
 }
 
 }  // namespace

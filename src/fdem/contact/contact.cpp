@@ -49,6 +49,10 @@ struct Contact::Impl {
   std::vector<int32_t> loaded_nodes;  ///< the surface nodes this rank owns: add_forces' f
   std::vector<int32_t> own_surface;   ///< their positions in discrete.surface_nodes
   std::optional<bool> rebuild_due;    ///< the ranks' agreement for the next pass, if any
+  /// Whether the passes sum the couples into node_force, in_contact and
+  /// the totals: on one process, and on the ranks that read them (rank 0
+  /// for its outputs and the totals, the owners of surface nodes for f).
+  bool sums = true;
 
   Impl(const Mesh& mesh, const ContactParams& p, NarrowFactory make_narrow)
       : params(p),
@@ -84,7 +88,7 @@ ContactPass Contact::add_forces(const double* u, const double* v, double dt, dou
 
   const auto t1 = std::chrono::steady_clock::now();
   const NarrowPass n = s.narrow->run(s.broad.couples(), u, v, dt, s.node_force.data(),
-                                     s.in_contact.data(), team);
+                                     s.in_contact.data(), s.sums, team);
   for (int32_t node : s.loaded_nodes) {
     f[2 * node] += s.node_force[2 * node];
     f[2 * node + 1] += s.node_force[2 * node + 1];
@@ -129,6 +133,10 @@ void Contact::divide_among_ranks(int rank, int ranks, const std::vector<int>& no
       s.loaded_nodes.push_back(n);
       s.own_surface.push_back(int32_t(k));
     }
+  // The sum in couple order is 5.7 us a step of the million-element plate
+  // (docs/performance.md, "MPI"): a rank that owns no surface node, other
+  // than rank 0, reads none of it.
+  s.sums = rank == 0 || !s.loaded_nodes.empty();
   s.narrow->divide_among_ranks(rank, ranks);
 }
 bool Contact::own_nodes_need_rebuild(const double* u_next) const {

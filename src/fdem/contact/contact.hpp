@@ -95,8 +95,12 @@ class Contact {
   /// kick), and a candidate list of kCouplesDividedMin couples or more is
   /// divided among the ranks (couple_share.hpp), add_forces() computing
   /// this rank's couples and receiving the others', with the same forces,
-  /// energies and node fields on every rank as on one process. Every rank
-  /// must call add_forces() at the same steps (it is collective). Called
+  /// energies and node fields on every rank as on one process, where they
+  /// are read. Only rank 0 and the ranks that own surface nodes sum the
+  /// couples: on the others add_forces() reports zero energies and leaves
+  /// node_force() and node_in_contact() stale, and rank 0's totals reach
+  /// them after the kick (ContactForces' rank values). Every rank must
+  /// call add_forces() at the same steps (it is collective). Called
   /// again with new owners (the ranks' split moved), only the nodes change
   /// hands: the couples stay with their ranks.
   void divide_among_ranks(int rank, int ranks, const std::vector<int>& node_owner);

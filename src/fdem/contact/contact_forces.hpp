@@ -1,6 +1,6 @@
 #pragma once
 /// \file The contact model as a force term (SPEC 1.4-1.5, 1.7).
-#include <algorithm>
+#include <cstddef>
 
 #include "fdem/contact/contact.hpp"
 #include "fdem/solver/contact_fields.hpp"
@@ -19,7 +19,7 @@ class ContactForces final : public ForceTerm, public ContactFields {
   void add_forces(const StepContext& step, NodalState& state) override {
     pass_ = contact_.add_forces(state.u.data(), state.v.data(), step.dt, state.f.data(),
                                 *step.team);
-    capped_steps_ += pass_.capped_points > 0;
+    if (!domain_active_) capped_steps_ += pass_.capped_points > 0;
   }
   bool fits_one_thread() const override { return contact_.fits_one_thread(); }
   /// The broad phase's time to contact_detection, the rest to contact_forces.
@@ -45,15 +45,27 @@ class ContactForces final : public ForceTerm, public ContactFields {
     contact_.divide_among_ranks(split.rank, split.ranks, split.node_owner);
     domain_active_ = true;
   }
-  /// Under a domain split, one value: whether a surface node of this rank
-  /// moved past the skin, so that the ranks agree on the next rebuild in
-  /// the exchange after the kick, each checking its own nodes only.
-  std::size_t values_per_rank() const override { return domain_active_ ? 1 : 0; }
+  /// Under a domain split, kValues values a rank: whether a surface node
+  /// of this rank moved past the skin, so that the ranks agree on the next
+  /// rebuild in the exchange after the kick, each checking its own nodes
+  /// only; and the pass's totals, which rank 0 sums (Contact's
+  /// divide_among_ranks: the ranks without surface nodes do not) and every
+  /// rank takes from it, before the energy accounting reads them.
+  std::size_t values_per_rank() const override { return domain_active_ ? kValues : 0; }
   void put_rank_values(const NodalState& state, std::span<double> mine) override {
     mine[0] = contact_.own_nodes_need_rebuild(state.u_next.data()) ? 1.0 : 0.0;
+    mine[1] = pass_.potential;
+    mine[2] = pass_.friction_dissipated;
+    mine[3] = double(pass_.capped_points);
   }
   void take_rank_values(std::span<const double> all) override {
-    contact_.set_rebuild_due(std::any_of(all.begin(), all.end(), [](double x) { return x != 0; }));
+    bool due = false;
+    for (std::size_t r = 0; r < all.size(); r += kValues) due |= all[r] != 0;
+    contact_.set_rebuild_due(due);
+    pass_.potential = all[1];  // rank 0's, exact copies
+    pass_.friction_dissipated = all[2];
+    pass_.capped_points = std::size_t(all[3]);
+    capped_steps_ += pass_.capped_points > 0;
   }
   void gather_state() override { contact_.gather_history(); }
   void save(BinaryWriter& out) const override { contact_.save(out); }
@@ -71,6 +83,7 @@ class ContactForces final : public ForceTerm, public ContactFields {
   bool divided_among_ranks() const override { return contact_.divided_among_ranks(); }
 
  private:
+  static constexpr std::size_t kValues = 4;
   Contact contact_;
   bool domain_active_ = false;  ///< under a domain split (set_domain)
   ContactPass pass_;

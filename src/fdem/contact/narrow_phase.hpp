@@ -46,8 +46,12 @@ class NarrowBase {
   /// [m], [m/s]); advances the joint history by dt [s]. Sets node_force
   /// (2 per node [N/m]) and in_contact (1 per node) on the surface nodes,
   /// which are the only entries it touches. Long lists run on `team`.
+  /// Without `sum` (a rank of a domain split whose nodes and outputs read
+  /// none of it: Contact::divide_among_ranks) it computes its couples and
+  /// sends their records, and leaves node_force, in_contact and the totals
+  /// (returned as zeros) alone.
   virtual NarrowPass run(const std::vector<Couple>& couples, const double* u, const double* v,
-                         double dt, double* node_force, uint8_t* in_contact,
+                         double dt, double* node_force, uint8_t* in_contact, bool sum,
                          ThreadTeam& team) = 0;
   /// The joint history, laid out for the last remap().
   virtual const FrictionHistory& history() const = 0;
@@ -110,7 +114,7 @@ class NarrowPhase final : public NarrowBase {
     boxed_.clear();
   }
   NarrowPass run(const std::vector<Couple>& couples, const double* u, const double* v, double dt,
-                 double* node_force, uint8_t* in_contact, ThreadTeam& team) override;
+                 double* node_force, uint8_t* in_contact, bool sum, ThreadTeam& team) override;
   const FrictionHistory& history() const override { return history_; }
   void divide_among_ranks(int rank, int ranks) override {
     if (!share_.of_rank(rank, ranks)) share_ = CoupleShare(rank, ranks, d_.size());
@@ -338,7 +342,7 @@ void NarrowPhase<JointLaw>::couple_forces(std::size_t c, const Couple& couple, c
 template <class JointLaw>
 NarrowPass NarrowPhase<JointLaw>::run(const std::vector<Couple>& couples, const double* u,
                                       const double* v, double dt, double* node_force,
-                                      uint8_t* in_contact, ThreadTeam& team) {
+                                      uint8_t* in_contact, bool sum, ThreadTeam& team) {
   const long m = long(couples.size());
   const auto [first, last] = share_.own_couples(couples);
   current_boxes(couples, first, last, u);
@@ -354,6 +358,7 @@ NarrowPass NarrowPhase<JointLaw>::run(const std::vector<Couple>& couples, const 
     });
   }
   share_.exchange(first, last, results_);  // the other ranks' couples, when divided
+  if (!sum) return {};
   for (int32_t n : d_.surface_nodes) {
     node_force[2 * n] = node_force[2 * n + 1] = 0.0;
     in_contact[n] = 0;
