@@ -13,7 +13,13 @@
 // forces, the mass damping's blocks, the terms' own, one flag), which ride
 // in the exchange after the kick; then the wall time of the split itself
 // (Simulation::enable_domain: split_domain and the terms told), which a
-// move of the ranks' balance repeats (solver/rank_balance.hpp).
+// move of the ranks' balance repeats (solver/rank_balance.hpp). After the
+// table, a line per rank of each R, "rank R r computed worked sums": its
+// computed elements, the worked nodes it owns (SharedNodes::worked: the
+// contact's surface nodes, its rebuild check and its forces on f) and
+// whether it sums the contact's couples (rank 0 and the owners of surface
+// nodes: Contact::divide_among_ranks), for the model to take the busiest
+// rank's work rather than the sum of the maxima.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -34,6 +40,7 @@ int main(int argc, char** argv) {
     std::printf("%5s %9s %6s %10s %13s %15s %6s %7s %12s %11s %10s %9s\n", "R", "elements", "parts",
                 "owned/mean", "computed/mean", "received_B/step", "peers", "shared", "max_shared_1",
                 "halo_nodes", "values_B", "split_ms");
+    std::string per_rank;
     for (const int r : args.ranks) {
       const auto start = std::chrono::steady_clock::now();
       sim.enable_domain(0, r);
@@ -47,6 +54,10 @@ int main(int argc, char** argv) {
         computed = std::max(computed, load.computed_elements);
         received = std::max(received, fdem::received_bytes_per_step(d, sim.rank_values(), q));
         peers = std::max(peers, load.peers);
+        per_rank += "rank " + std::to_string(r) + " " + std::to_string(q) + " " +
+                    std::to_string(load.computed_elements) + " " +
+                    std::to_string(load.worked_nodes) + " " +
+                    (q == 0 || load.worked_nodes > 0 ? "1" : "0") + "\n";
       }
       for (const auto& nodes : d.shared_nodes) {
         shared += nodes.size();
@@ -58,6 +69,7 @@ int main(int argc, char** argv) {
                   elements, d.part_owner.size(), d.max_over_mean_elements, double(computed) / mean,
                   received, peers, shared, most_shared, d.halo_nodes, values, split_ms);
     }
+    std::fputs(per_rank.c_str(), stdout);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "domain_split_stats: %s\n", e.what());
     return 2;

@@ -8,7 +8,7 @@ such fabrics), from the loads that fdem's own split gives each rank:
     build/bench/domain_split_stats CASE [--set ...] -- 2 4 8 ... > STATS
     /usr/bin/python3 bench/mpi_scaling_model.py STATS REPLICATED_US [DIVIDED_US RECORDS [OWNED_US]]
 
-STATS is the tool's table (or the rows of one partition of
+STATS is the tool's table, with its lines per rank (or the rows of one partition of
 bench/metis_split_stats, which prints the same columns and more for
 fdem's bands and for METIS, counted element by element: `grep ' metis$'`):
 per R the busiest rank's computed elements over the mean, the bytes it
@@ -26,6 +26,16 @@ rank with the most work:
 
     compute    = T_E * computed elements + REPLICATED_US + DIVIDED_US / R
                  + OWNED_US * max_shared_1 / shared
+
+Where STATS has domain_split_stats's lines per rank ("rank R r computed
+worked sums"), the compute is instead the largest of the ranks' own:
+
+    compute_r  = T_E * computed_r + DIVIDED_US / R + OWNED_US * worked_r / worked
+                 + REPLICATED_US if rank r sums the couples (rank 0 and the
+                 owners of surface nodes: Contact::divide_among_ranks)
+
+REPLICATED_US then being the sum in couple order, which the other ranks
+leave out. The exchange below is the busiest receiver's either way.
     halo       = peers * ALPHA + halo bytes / BETA (point to point)
     shared     = in the halo messages up to 8 ranks; beyond, an Allgatherv:
                  ceil(log2 R) * ALPHA + shared bytes * (R - 1) / R / BETA
@@ -66,13 +76,18 @@ SECOND = 0.022   # steps with a second round: 103 of 4727 on 9 ranks of tests/ca
 
 
 def read_stats(path):
-    rows = {}
+    rows, ranks = {}, {}
     for line in open(path):
         f = line.split()
         if len(f) >= 11 and f[0].isdigit():
             r = int(f[0])
             rows[r] = dict(elements=int(f[1]), computed=float(f[4]), received=int(f[5]),
                            peers=int(f[6]), shared=int(f[7]), most_shared=int(f[8]))
+        elif len(f) == 6 and f[0] == "rank":
+            ranks.setdefault(int(f[1]), []).append((int(f[3]), int(f[4]), f[5] == "1"))
+    for r, per_rank in ranks.items():
+        if r in rows:
+            rows[r]["ranks"] = per_rank
     return rows
 
 
@@ -81,9 +96,21 @@ def own_work(row, owned):
     return owned * row["most_shared"] / max(row["shared"], 1)
 
 
-def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
+def compute(row, r, replicated, per_rank, divided, owned):
+    """The busiest rank's work a step on R = r; with per_rank, the row's
+    loads scaled to per_rank elements a rank (weak scaling)."""
     e = row["elements"]
-    computed = row["computed"] * (per_rank if per_rank else e / r)
+    if "ranks" not in row:
+        return (T_E * row["computed"] * (per_rank if per_rank else e / r) + replicated
+                + divided / r + own_work(row, owned))
+    scale = per_rank / (e / len(row["ranks"])) if per_rank else 1.0
+    worked = max(sum(w for _, w, _ in row["ranks"]), 1)
+    return max(T_E * computed * scale + divided / r + owned * w / worked
+               + (replicated if sums else 0.0)
+               for computed, w, sums in row["ranks"])
+
+
+def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
     rounds = math.ceil(math.log2(r))
     shared_bytes = 32 * row["shared"]
     halo_bytes = row["received"] - (0 if r <= DIRECT_RANKS else shared_bytes * (r - 1) // r)
@@ -96,8 +123,7 @@ def step(row, r, replicated, per_rank=None, divided=0.0, records=0, owned=0.0):
         else:
             couples = (rounds * ALPHA * (1 + SECOND)
                        + 144 * (1.125 * records + 2 * r) * (r - 1) / r / BETA)
-    return (T_E * computed + replicated + divided / r + own_work(row, owned),
-            halo + shared + couples)
+    return compute(row, r, replicated, per_rank, divided, owned), halo + shared + couples
 
 
 def main():
@@ -133,7 +159,7 @@ def main():
             per = 100.0
             while True:
                 c, x = step(rows[r], r, replicated, per, **extra)
-                if c - replicated - divided / r - own_work(rows[r], owned) >= x:
+                if T_E * rows[r]["computed"] * per >= x:  # the elements' own compute
                     break
                 per *= 1.05
             print(f"  R = {r}: {per:,.0f}")

@@ -327,6 +327,44 @@ TEST(DomainSplit, AFewNodesFromAFarRankComeWithTheSharedNodes) {
   }
 }
 
+// The nodes on which their owner works each step (the contact's surface
+// nodes: SharedNodes::worked) weigh kWorkedNodeElements elements each in
+// the split: the rank that owns a band of them gets fewer elements, every
+// rank's cost (its elements and its worked nodes) is the mean's within a
+// part, and the balance at equal speeds keeps that split.
+TEST(DomainSplit, WorkedNodesWeighTheSplit) {
+  const Mesh m = test::structured_rectangle(1.0, 2.0, 40, 80);  // 6,400 triangles
+  const ElementSet set = make_element_set(m, 64);                // 100 each
+  SharedNodes worked;
+  for (std::size_t n = 0; n < m.node_count(); ++n)
+    if (std::abs(m.y[n] - 1.0) < 0.06) worked.worked.push_back(int32_t(n));  // 5 rows of 41
+  worked.nodes = worked.worked;
+  ASSERT_EQ(worked.worked.size(), 205u);
+  constexpr int kRanks = 3;
+  check_split(set, kRanks, worked);
+  const DomainSplit by_count = split_domain(set, 0, kRanks, kNodeBlock);
+  const DomainSplit weighed = split_domain(set, 0, kRanks, kNodeBlock, worked);
+  const double total = double(set.size()) + kWorkedNodeElements * double(worked.worked.size());
+  double largest_part = 0;
+  for (const double c : weighed.part_cost) largest_part = std::max(largest_part, c);
+  for (int r = 0; r < kRanks; ++r) {
+    SCOPED_TRACE(r);
+    const RankLoad& load = weighed.loads[std::size_t(r)];
+    double cost = 0;
+    for (std::size_t p = 0; p < set.part_count(); ++p)
+      if (weighed.part_owner[p] == r) cost += weighed.part_cost[p];
+    // The parts' costs are what their owner then owns and works on.
+    EXPECT_EQ(cost, double(load.owned_elements) +
+                        kWorkedNodeElements * double(load.worked_nodes));
+    EXPECT_NEAR(cost, total / kRanks, largest_part);
+    if (load.worked_nodes > 0)
+      EXPECT_LT(load.owned_elements, by_count.loads[std::size_t(r)].owned_elements);
+  }
+  EXPECT_EQ(weighed.loads[1].worked_nodes, 205u);  // the middle band holds them all
+  EXPECT_EQ(part_owners_by_speed(weighed.part_cost, std::vector<double>(kRanks, 1.0)),
+            weighed.part_owner);
+}
+
 // The definition holds whatever the element order: a shuffled mesh gives
 // worse bands (rank 0 computes many more ghost elements: the nodes' lowest
 // elements fall in early parts) but the same guarantees.
@@ -387,7 +425,7 @@ TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
   const ElementSet set = plate(false);
   for (int ranks = 2; ranks <= 16; ++ranks) {
     SCOPED_TRACE(ranks);
-    EXPECT_EQ(part_owners_by_speed(set, std::vector<double>(std::size_t(ranks), 2.5)),
+    EXPECT_EQ(part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, std::vector<double>(std::size_t(ranks), 2.5)),
               split_domain(set, 0, ranks, kNodeBlock).part_owner);
   }
   const std::size_t part = (set.size() + set.part_count() - 1) / set.part_count();
@@ -396,7 +434,7 @@ TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
   for (const std::vector<double>& speeds : cases) {
     const int ranks = int(speeds.size());
     SCOPED_TRACE(::testing::PrintToString(speeds));
-    const std::vector<int> owner = part_owners_by_speed(set, speeds);
+    const std::vector<int> owner = part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, speeds);
     ASSERT_EQ(owner.size(), set.part_count());
     EXPECT_TRUE(std::is_sorted(owner.begin(), owner.end()));
     EXPECT_EQ(std::set<int>(owner.begin(), owner.end()).size(), std::size_t(ranks));

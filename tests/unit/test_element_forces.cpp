@@ -364,7 +364,11 @@ TEST(ElementSet, PartCountDependsOnTheMeshOnly) {
   EXPECT_EQ(part_count_for(511), 1u);
   EXPECT_EQ(part_count_for(512), 2u);
   EXPECT_EQ(part_count_for(12886), 50u);  // the paper's plate
-  EXPECT_EQ(part_count_for(1000000), 256u);
+  EXPECT_EQ(part_count_for(65536), 256u);
+  EXPECT_EQ(part_count_for(262143), 256u);  // up to here, the parts before issue 18's finer ones
+  EXPECT_EQ(part_count_for(262144), 1024u);
+  EXPECT_EQ(part_count_for(973536), 1024u);  // the million-element plate
+  EXPECT_EQ(part_count_for(100000000), 1024u);
 }
 
 }  // namespace

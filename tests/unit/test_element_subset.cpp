@@ -124,7 +124,7 @@ TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
 
   for (const int ranks : {2, 3, 5}) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
-    std::vector<double> sums(3 * whole.topology().part_count(), 0.0);
+    std::vector<double> sums;
     for (int r = 0; r < ranks; ++r) {
       ElementForces<MunjizaLaw> term(m, c, 0.0);
       const DomainSplit split = split_domain(term.topology(), r, ranks, Leapfrog::kNodeBlock);
@@ -139,14 +139,30 @@ TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
         ASSERT_EQ(mine[1], all[1]) << "node " << n;
       }
       const std::span<double> own = term.rank_sums();
+      sums.resize(own.size(), 0.0);
       for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += own[i];  // one owner each: exact
+      std::vector<int> owner;
+      term.rank_sum_owners(split, owner);
+      ASSERT_EQ(owner.size(), own.size());
+      for (std::size_t i = 0; i < own.size(); ++i)
+        if (owner[i] != r) ASSERT_EQ(own[i], 0.0) << "entry " << i;  // another rank's
       std::vector<double> stress;
       term.stresses(state.u.data(), state.v.data(), stress);
       EXPECT_EQ(stress, whole_stress);
     }
-    const ElementPass pass = pass_of_part_sums(sums);
-    EXPECT_EQ(pass.strain_energy, whole_energy.strain);
-    EXPECT_EQ(pass.damping_power * step.dt, whole_energy.damping);
+    // Every rank's entries in one term, as the exchange after the kick
+    // brings them: the whole set's totals, bit for bit.
+    ElementForces<MunjizaLaw> term(m, c, 0.0);
+    const DomainSplit split = split_domain(term.topology(), ranks - 1, ranks, Leapfrog::kNodeBlock);
+    term.set_domain(&split);
+    term.add_forces(step, state);
+    std::copy(sums.begin(), sums.end(), term.rank_sums().begin());
+    term.take_rank_sums();
+    StepEnergy energy;
+    term.add_energy(step, state, energy);
+    EXPECT_EQ(energy.strain, whole_energy.strain);
+    EXPECT_EQ(energy.damping, whole_energy.damping);
+    EXPECT_FALSE(term.inverted());
   }
 
   // An element inverted by moving one node across its opposite edge: the
@@ -162,30 +178,47 @@ TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
   const DomainSplit split = split_domain(term.topology(), 1, 3, Leapfrog::kNodeBlock);
   term.set_domain(&split);
   EXPECT_EQ(term.first_inverted(state.u.data()), first);
+  // Its owner's flag, in the exchange after the kick, tells every rank.
+  std::vector<double> flags;
+  for (int r = 0; r < 3; ++r) {
+    ElementForces<MunjizaLaw> t(m, c, 0.0);
+    const DomainSplit d = split_domain(t.topology(), r, 3, Leapfrog::kNodeBlock);
+    t.set_domain(&d);
+    t.add_forces(step, state);
+    flags.resize(t.rank_sums().size(), 0.0);
+    for (std::size_t i = 0; i < flags.size(); ++i) flags[i] += t.rank_sums()[i];
+  }
+  term.add_forces(step, state);
+  std::copy(flags.begin(), flags.end(), term.rank_sums().begin());
+  term.take_rank_sums();
+  EXPECT_TRUE(term.inverted());
 }
 
 // A rank's set has its ghost runs for parts besides its own, and may pass
 // kMaxParts (a rank with nearly every part, as the balance gives the other
 // of a very slow rank): the pass then keeps its part sums on the heap. Here
-// every part of a 256-part plate cut in two: 512 parts, every corner force
-// the whole set's bit for bit, the totals its own to round-off (other
-// parts, so other partial sums).
+// every part of a 256-part plate cut in five: 1,280 parts, every corner
+// force the whole set's bit for bit, the totals its own to round-off
+// (other parts, so other partial sums).
 TEST(ElementSubset, APassOfMoreThanMaxParts) {
   const Mesh m = test::structured_rectangle(1e-2, 2e-2, 128, 256);  // 65,536 triangles
   const ElasticConstants c = viscous_constants();
   NodalState state = random_state(m);
   ElementSet whole = make_element_set(m);
-  ASSERT_EQ(whole.part_count(), kMaxParts);
-  std::vector<std::size_t> halves;
+  ASSERT_EQ(whole.part_count(), kSmallMeshParts);
+  constexpr std::size_t kPieces = 5;
+  std::vector<std::size_t> pieces;
   for (std::size_t p = 0; p < whole.part_count(); ++p) {
-    const std::size_t b = whole.part_begin[p], e = whole.part_begin[p + 1],
-                      mid = b + (e - b) / 16 * 8;
-    halves.insert(halves.end(), {b, mid, mid, e});
+    const std::size_t b = whole.part_begin[p], e = whole.part_begin[p + 1];
+    for (std::size_t i = 0; i < kPieces; ++i)  // cut on groups of 8
+      pieces.insert(pieces.end(), {b + (e - b) * i / kPieces / 8 * 8,
+                                   i + 1 == kPieces ? e : b + (e - b) * (i + 1) / kPieces / 8 * 8});
   }
   ElementSet cut;
-  element_subset(whole, m.x, m.y, halves, cut);
+  element_subset(whole, m.x, m.y, pieces, cut);
   add_node_rows(cut);
-  ASSERT_EQ(cut.part_count(), 2 * kMaxParts);
+  ASSERT_EQ(cut.part_count(), kPieces * kSmallMeshParts);
+  ASSERT_GT(cut.part_count(), kMaxParts);
   const auto pass = [&](const ElementSet& set, std::vector<double>& slots) {
     slots.assign(set.slot_size(), 0.0);
     WorkSplit split(long(set.part_count()));

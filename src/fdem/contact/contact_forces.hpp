@@ -38,6 +38,11 @@ class ContactForces final : public ForceTerm, public ContactFields {
   void read_nodes(std::vector<int32_t>& nodes, bool&) const override {
     nodes.insert(nodes.end(), contact_.surface_nodes().begin(), contact_.surface_nodes().end());
   }
+  /// The same nodes: their owners check them for the rebuild, add their
+  /// forces to f, and sum the couples.
+  void worked_nodes(std::vector<int32_t>& nodes) const override {
+    nodes.insert(nodes.end(), contact_.surface_nodes().begin(), contact_.surface_nodes().end());
+  }
   double stable_dt(const NodalState& state) const override;
   /// The forces go to this rank's nodes only, and a long candidate list is
   /// divided among the ranks (Contact::divide_among_ranks).

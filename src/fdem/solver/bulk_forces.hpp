@@ -53,13 +53,14 @@ class BulkForceTerm : public ForceTerm {
   /// From here on, only the parts of `domain` (domain_split.hpp: this
   /// rank's share of a domain decomposition; null: every part).
   virtual void set_domain(const DomainSplit* domain) = 0;
-  /// Under a domain split, after each pass: the pass's per-part sums as
-  /// this rank has them (its own parts'), for the caller to fill in the
-  /// other ranks' parts from their owners (the exchange after the kick);
+  /// Under a domain split, after each pass: the pass's sums as this rank
+  /// has them (its own entries), for the caller to fill in the other
+  /// ranks' entries from their owners (the exchange after the kick);
   /// take_rank_sums() then makes them the pass's totals (energy,
-  /// inverted()).
+  /// inverted()). rank_sum_owners appends each entry's rank.
   virtual std::span<double> rank_sums() = 0;
   virtual void take_rank_sums() = 0;
+  virtual void rank_sum_owners(const DomainSplit& domain, std::vector<int>& owner) const = 0;
 };
 
 }  // namespace fdem

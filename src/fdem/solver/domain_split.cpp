@@ -11,30 +11,74 @@ namespace fdem {
 
 namespace {
 
-/// Parts to ranks by the element count before each part's middle: R bands
-/// of nearly equal element counts, cut on part boundaries.
-std::vector<int> part_owners(const ElementSet& set, int ranks) {
-  const std::size_t elements = std::max<std::size_t>(set.size(), 1);
-  std::vector<int> owner(set.part_count());
+/// Parts to ranks by the cost before each part's middle: R bands of
+/// nearly equal costs, cut on part boundaries.
+std::vector<int> part_owners(const std::vector<double>& part_cost, int ranks) {
+  double total = 0;
+  for (const double c : part_cost) total += c;
+  total = std::max(total, 1.0);
+  std::vector<int> owner(part_cost.size());
+  double before = 0;
   for (std::size_t p = 0; p < owner.size(); ++p) {
-    const double middle = 0.5 * double(set.part_begin[p] + set.part_begin[p + 1]);
-    owner[p] = std::min(ranks - 1, int(middle * ranks / double(elements)));
+    const double middle = before + 0.5 * part_cost[p];
+    owner[p] = std::min(ranks - 1, int(middle * ranks / total));
+    before += part_cost[p];
   }
   return owner;
 }
 
-/// Each node's owner: the owner of the part of the lowest-numbered element
-/// of its block's first node (rank 0 for a node of no element).
-std::vector<int> node_owners(const ElementSet& set, const std::vector<long>& part_of,
-                             const std::vector<int>& part_owner, long node_block) {
-  std::vector<int> first(set.nodes, -1);
-  for (std::size_t k = 0; k < set.size(); ++k)
+/// The largest of the ranks' costs under `owner`.
+double busiest_cost(const std::vector<double>& part_cost, const std::vector<int>& owner,
+                    int ranks) {
+  std::vector<double> cost(std::size_t(ranks), 0.0);
+  for (std::size_t p = 0; p < owner.size(); ++p) cost[std::size_t(owner[p])] += part_cost[p];
+  return *std::max_element(cost.begin(), cost.end());
+}
+
+/// The split by element count, or by the parts' costs where that makes the
+/// busiest rank's cost smaller. A part is the unit of either: weighing the
+/// worked nodes moves whole parts off their owners, which pays where their
+/// work is more than a part's (a horizontal crack in one band) and not
+/// where it is spread thin (an inclined crack across the bands).
+std::vector<int> balanced_part_owners(const ElementSet& set, const std::vector<double>& part_cost,
+                                      int ranks) {
+  std::vector<double> elements(set.part_count());
+  for (std::size_t p = 0; p < elements.size(); ++p)
+    elements[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
+  std::vector<int> by_count = part_owners(elements, ranks);
+  if (elements == part_cost) return by_count;
+  std::vector<int> by_cost = part_owners(part_cost, ranks);
+  return busiest_cost(part_cost, by_cost, ranks) < busiest_cost(part_cost, by_count, ranks)
+             ? by_cost
+             : by_count;
+}
+
+/// Each node's part: the part of the lowest-numbered element of its
+/// block's first node (-1 for a node of no element), whose owner owns the
+/// node.
+std::vector<long> node_parts(const ElementSet& set, long node_block) {
+  std::vector<long> first(set.nodes, -1);
+  long p = 0;
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    while (set.part_begin[std::size_t(p) + 1] <= k) ++p;
     for (const uint32_t d : {set.d0[k], set.d1[k], set.d2[k]})
-      if (int& o = first[d / 2]; o < 0) o = part_owner[std::size_t(part_of[k])];
-  std::vector<int> owner(set.nodes);
-  for (std::size_t n = 0; n < set.nodes; ++n)
-    owner[n] = std::max(first[n - n % std::size_t(node_block)], 0);
-  return owner;
+      if (long& o = first[d / 2]; o < 0) o = p;
+  }
+  std::vector<long> part(set.nodes);
+  for (std::size_t n = 0; n < set.nodes; ++n) part[n] = first[n - n % std::size_t(node_block)];
+  return part;
+}
+
+/// Each part's elements, and kWorkedNodeElements for each worked node its
+/// owner will own.
+std::vector<double> part_costs(const ElementSet& set, const std::vector<long>& node_part,
+                               const std::vector<int32_t>& worked) {
+  std::vector<double> cost(set.part_count());
+  for (std::size_t p = 0; p < cost.size(); ++p)
+    cost[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
+  for (const int32_t n : worked)
+    cost[std::size_t(std::max(node_part[std::size_t(n)], 0L))] += kWorkedNodeElements;
+  return cost;
 }
 
 /// 4 doubles per node of `nodes`: u_next and v, or the reverse.
@@ -67,23 +111,27 @@ std::vector<std::size_t> owned_element_counts(const ElementSet& set,
   return owned;
 }
 
-std::vector<int> part_owners_by_speed(const ElementSet& set, const std::vector<double>& speeds) {
+std::vector<int> part_owners_by_speed(const std::vector<double>& part_cost,
+                                      const std::vector<double>& speeds) {
   const int ranks = int(speeds.size());
-  const std::size_t parts = set.part_count();
-  double total = 0;
+  const std::size_t parts = part_cost.size();
+  double total = 0, cost = 0;
   for (const double s : speeds) total += s;
+  for (const double c : part_cost) cost += c;
   // Rank r's band ends where the speeds of ranks 0..r reach their share of
-  // the elements; a part goes to the band that holds its middle.
+  // the cost; a part goes to the band that holds its middle.
   std::vector<double> band_end(speeds.size());
   double before = 0;
   for (std::size_t r = 0; r < speeds.size(); ++r) {
     before += speeds[r];
-    band_end[r] = double(set.size()) * before / total;
+    band_end[r] = cost * before / total;
   }
   std::vector<int> owner(parts);
   int r = 0;
+  double below = 0;
   for (std::size_t p = 0; p < parts; ++p) {
-    const double middle = 0.5 * double(set.part_begin[p] + set.part_begin[p + 1]);
+    const double middle = below + 0.5 * part_cost[p];
+    below += part_cost[p];
     while (r < ranks - 1 && middle >= band_end[std::size_t(r)]) ++r;
     owner[p] = r;
   }
@@ -109,14 +157,19 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   d.node_block = node_block;
   const long parts = long(set.part_count());
   const std::size_t elements = set.size();
-  d.part_owner = part_owner.empty() ? part_owners(set, ranks) : std::move(part_owner);
+  const std::vector<long> node_part = node_parts(set, node_block);
+  d.part_cost = part_costs(set, node_part, shared.worked);
+  d.part_owner = part_owner.empty() ? balanced_part_owners(set, d.part_cost, ranks)
+                                    : std::move(part_owner);
   std::vector<long> part_of(elements);
   for (long p = 0; p < parts; ++p)
     for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1];
          ++k)
       part_of[k] = p;
   const std::vector<std::size_t> owned_elements = owned_element_counts(set, d.part_owner, ranks);
-  d.node_owner = node_owners(set, part_of, d.part_owner, node_block);
+  d.node_owner.resize(set.nodes);
+  for (std::size_t n = 0; n < set.nodes; ++n)
+    d.node_owner[n] = node_part[n] < 0 ? 0 : d.part_owner[std::size_t(node_part[n])];
   d.owned_nodes.assign(std::size_t(ranks), {});
   for (std::size_t n = 0; n < set.nodes; ++n)
     d.owned_nodes[std::size_t(d.node_owner[n])].push_back(int32_t(n));
@@ -211,6 +264,7 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
         send[std::size_t(r)].push_back(int32_t(n));
     }
   }
+  for (const int32_t n : shared.worked) ++d.loads[std::size_t(d.node_owner[std::size_t(n)])].worked_nodes;
   for (std::size_t r = 0; r < rank_count; ++r)
     for (std::size_t q = 0; q < rank_count; ++q)
       d.loads[r].peers += receives_from[r * rank_count + q] || receives_from[q * rank_count + r];

@@ -67,11 +67,24 @@ namespace fdem {
 /// plate: docs/performance.md, "METIS against the bands").
 constexpr std::size_t kSmallHaloNodes = 16;
 
+/// The work a worked node (SharedNodes::worked) gives its owner each step,
+/// in element-steps, which the split weighs as elements: the contact's
+/// rebuild check and its forces on f at the node, 14.5 us a step for the
+/// million-element plate's 1,227 surface nodes, and the sum in couple order
+/// (5.7 us) that the ranks owning surface nodes do (and rank 0), together
+/// 16.5 ns a node against an element's 5.6 ns (docs/performance.md,
+/// "MPI"). Without it the two ranks that own a horizontal crack's nodes
+/// carry 13 us a step more than the others at 32 ranks.
+constexpr double kWorkedNodeElements = 3.0;
+
 /// The nodes whose u and v a rank's terms and observers read besides its
-/// own elements': sorted, unique; `every` for all of them.
+/// own elements': sorted, unique; `every` for all of them. `worked`: those
+/// on which their owner works each step (ForceTerm::worked_nodes), which
+/// the split by count weighs (kWorkedNodeElements).
 struct SharedNodes {
   std::vector<int32_t> nodes;
   bool every = false;
+  std::vector<int32_t> worked;
 };
 
 /// What one rank of a split computes and receives each step.
@@ -81,12 +94,16 @@ struct RankLoad {
   std::size_t computed_elements = 0;  ///< its parts' elements and its ghost runs'
   std::size_t received_nodes = 0;     ///< halo and others' shared nodes it receives (4 doubles each)
   int peers = 0;                      ///< ranks it exchanges halo messages with
+  std::size_t worked_nodes = 0;       ///< the worked nodes it owns (SharedNodes::worked)
 };
 
 struct DomainSplit {
   int rank = 0;
   int ranks = 1;
   std::vector<int> part_owner;  ///< the rank that owns each element part
+  /// Each part's cost in element-steps: its elements, and
+  /// kWorkedNodeElements for each worked node of the rank that owns it.
+  std::vector<double> part_cost;
   std::vector<long> parts;      ///< the parts this rank owns, ascending
   /// Its ghost elements: runs [ghost_bounds[2 i], ghost_bounds[2 i + 1]) of
   /// whole groups of 8 elements (the last may end with the set), ascending,
@@ -130,7 +147,9 @@ struct DomainSplit {
 /// beyond kDirectRanks, those of the small halo messages: kSmallHaloNodes):
 /// every rank computes the same split from the same arguments. `part_owner` gives
 /// each part's rank (ascending with the part, as part_owners_by_speed
-/// makes them); empty: balanced by element count.
+/// makes them); empty: balanced by element count, or by the parts' costs
+/// (DomainSplit::part_cost: their elements, and their worked nodes) where
+/// that gives the busiest rank less.
 DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_block,
                          const SharedNodes& shared = {}, std::vector<int> part_owner = {});
 
@@ -139,10 +158,12 @@ std::vector<std::size_t> owned_element_counts(const ElementSet& set,
                                               const std::vector<int>& part_owner, int ranks);
 
 /// Parts to ranks in proportion to `speeds` (one per rank, elements a
-/// second, all > 0): R bands of element counts proportional to the speeds,
-/// cut on part boundaries, each rank at least one part while there are as
-/// many parts as ranks (solver/rank_balance.hpp).
-std::vector<int> part_owners_by_speed(const ElementSet& set, const std::vector<double>& speeds);
+/// second, all > 0): R bands of costs (`part_cost`, one per part, as
+/// DomainSplit::part_cost) proportional to the speeds, cut on part
+/// boundaries, each rank at least one part while there are as many parts
+/// as ranks (solver/rank_balance.hpp).
+std::vector<int> part_owners_by_speed(const std::vector<double>& part_cost,
+                                      const std::vector<double>& speeds);
 
 /// Values of a step each entry of which one rank computes (the element
 /// parts' sums, the forces at the prescribed dofs of its nodes, rank 0's

@@ -39,9 +39,11 @@ class ElementForces final : public BulkForceTerm {
   void add_forces_alongside(const StepContext& step, NodalState& state,
                             FunctionRef<void()> alongside) override {
     const ElementSet& set = elements();
-    pass_ = element_corner_forces<Law>(set, constants_, state.u.data(), state.v.data(),
-                                       slots_.data(), step.energy_step, *step.team, split_,
-                                       alongside, part_index_, rank_sums_);
+    const std::size_t parts = 2 * whole_.part_count();
+    pass_ = element_corner_forces<Law>(
+        set, constants_, state.u.data(), state.v.data(), slots_.data(), step.energy_step,
+        *step.team, split_, alongside, part_index_, std::span(rank_sums_).first(domain_ ? parts : 0));
+    if (domain_) rank_sums_[parts + std::size_t(domain_->rank)] = pass_.inverted ? 1.0 : 0.0;
   }
   // The strain energy at t^n and the viscous loss of the step, sigma_v : D at
   // v^{n-1/2} (the pass's damping power) times dt.
@@ -114,10 +116,22 @@ class ElementForces final : public BulkForceTerm {
     add_node_rows(set_);
     slots_.assign(set_.slot_size(), 0.0);
     split_ = WorkSplit(long(set_.part_count()));
-    rank_sums_.assign(3 * whole_.part_count(), 0.0);
+    rank_sums_.assign(2 * whole_.part_count() + std::size_t(domain->ranks), 0.0);
   }
+  /// Under a domain split: each part's damping power and strain energy,
+  /// from the part's owner, then each rank's flag of an inverted element
+  /// among its parts.
   std::span<double> rank_sums() override { return rank_sums_; }
-  void take_rank_sums() override { pass_ = pass_of_part_sums(rank_sums_); }
+  void take_rank_sums() override {
+    const std::span<const double> sums(rank_sums_);
+    const std::size_t parts = 2 * whole_.part_count();
+    pass_ = pass_of_part_sums(sums.first(parts));
+    for (const double flag : sums.subspan(parts)) pass_.inverted |= flag != 0;
+  }
+  void rank_sum_owners(const DomainSplit& domain, std::vector<int>& owner) const override {
+    for (const int p : domain.part_owner) owner.insert(owner.end(), 2, p);
+    for (int r = 0; r < domain.ranks; ++r) owner.push_back(r);
+  }
 
  private:
   /// The set the pass computes: under a domain split the rank's own and

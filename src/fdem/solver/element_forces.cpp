@@ -395,16 +395,18 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   if (is_split) {
     // Each of this rank's own parts' sums where the whole set has that
     // part, 0 for the other ranks' parts: summed over the ranks, each sum
-    // arrives exact.
+    // arrives exact. Whether an own part has an inverted element needs no
+    // order: one flag for them all.
     std::fill(part_sums_out.begin(), part_sums_out.end(), 0.0);
+    ElementPass own;
     for (long p = 0; p < parts; ++p) {
       const long whole = part_index[std::size_t(p)];
       if (whole < 0) continue;
-      part_sums_out[3 * std::size_t(whole)] = part_sums[p].power;
-      part_sums_out[3 * std::size_t(whole) + 1] = part_sums[p].energy;
-      part_sums_out[3 * std::size_t(whole) + 2] = double(part_sums[p].inverted);
+      part_sums_out[2 * std::size_t(whole)] = part_sums[p].power;
+      part_sums_out[2 * std::size_t(whole) + 1] = part_sums[p].energy;
+      own.inverted |= part_sums[p].inverted != 0;
     }
-    return {};
+    return own;
   }
   ElementPass pass;
   for (long p = 0; p < parts; ++p) {
@@ -485,10 +487,9 @@ template void element_stresses<LinearLaw>(const ElementSet&, const ElasticConsta
 
 ElementPass pass_of_part_sums(std::span<const double> part_sums) {
   ElementPass pass;
-  for (std::size_t p = 0; 3 * p < part_sums.size(); ++p) {
-    pass.damping_power += part_sums[3 * p];
-    pass.strain_energy += part_sums[3 * p + 1];
-    pass.inverted |= part_sums[3 * p + 2] != 0;
+  for (std::size_t p = 0; 2 * p < part_sums.size(); ++p) {
+    pass.damping_power += part_sums[2 * p];
+    pass.strain_energy += part_sums[2 * p + 1];
   }
   return pass;
 }

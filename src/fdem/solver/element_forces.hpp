@@ -36,12 +36,13 @@ struct ElementPass {
 /// Allocates nothing once `split` has run (but for a set of more than
 /// kMaxParts parts). With a `part_index` (a rank's set of a domain split,
 /// element_subset: for each part of `elements`, the part of the whole set
-/// it is, or -1 for a ghost run) the pass returns no sums but writes each
-/// own part's into `part_sums` at that whole part (3 per part: damping
-/// power, strain energy, inverted elements), 0 for the other parts (the
-/// ghost runs' sums are dropped), for the caller to sum over the ranks
-/// (exact: one value each) and to add up with pass_of_part_sums, in part
-/// order as without. Instantiated for MunjizaLaw and LinearLaw
+/// it is, or -1 for a ghost run) the pass returns only whether its own
+/// parts have an inverted element, and writes each own part's sums into
+/// `part_sums` at that whole part (2 per part: damping power, strain
+/// energy), 0 for the other parts (the ghost runs' sums are dropped), for
+/// the caller to sum over the ranks (exact: one value each) and to add up
+/// with pass_of_part_sums, in part order as without. Instantiated for
+/// MunjizaLaw and LinearLaw
 /// (material/element_laws.hpp).
 template <class Law>
 ElementPass element_corner_forces(const ElementSet& elements, const ElasticConstants& constants,
@@ -50,8 +51,9 @@ ElementPass element_corner_forces(const ElementSet& elements, const ElasticConst
                                   std::span<const long> part_index = {},
                                   std::span<double> part_sums = {});
 
-/// The totals of the per-part sums (3 per part) that a pass under a domain
-/// split wrote, once summed over the ranks, added in part order.
+/// The totals of the per-part sums (2 per part) that a pass under a domain
+/// split wrote, once summed over the ranks, added in part order (the
+/// inverted flag is the caller's: one per rank).
 ElementPass pass_of_part_sums(std::span<const double> part_sums);
 
 /// The element loop's instruction set: "avx512", "avx2" or "generic", the

@@ -5,7 +5,8 @@
 namespace fdem {
 
 std::size_t part_count_for(std::size_t elements) {
-  return std::clamp<std::size_t>(elements / kPartMin, 1, kMaxParts);
+  if (elements >= kLargeMesh) return kMaxParts;
+  return std::clamp<std::size_t>(elements / kPartMin, 1, kSmallMeshParts);
 }
 
 std::size_t ElementSet::mesh_element(std::size_t k) const {

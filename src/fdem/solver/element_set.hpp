@@ -75,15 +75,27 @@ inline uint32_t corner_slot(std::size_t k, std::size_t a) {
   return uint32_t(16 * (3 * (k / 8) + a) + 8 * (lane % 2) + 2 * (lane / 2));
 }
 
-/// The most parts an element set has, and the fewest elements a part has
-/// when there are several. The threads take whole parts, split by their
-/// measured speeds (WorkSplit): 256 elements, about a microsecond of
-/// one core's work, is the step in which that split can move.
-constexpr std::size_t kMaxParts = 256;
+/// The parts of an element set. The threads take whole parts, split by
+/// their measured speeds (WorkSplit), and so do the ranks of a domain
+/// split (domain_split.hpp): a part is the step in which either split can
+/// move. A mesh has elements / kPartMin parts (256 elements, about a
+/// microsecond of one core's work), from 1 to kSmallMeshParts; from
+/// kLargeMesh elements on, kMaxParts. The ranks' split of a large mesh
+/// then moves in steps of at most a quarter of its 256-part steps: 6 us a
+/// step for the million-element plate where 21 us could not follow the
+/// per-rank work of the contact's nodes (docs/performance.md, "MPI"). Both
+/// counts are powers of two, so that 2^k ranks split them evenly. A mesh
+/// of fewer than kLargeMesh elements keeps its parts, and with them the
+/// bits of its part sums.
 constexpr std::size_t kPartMin = 256;
+constexpr std::size_t kSmallMeshParts = 256;
+constexpr std::size_t kLargeMesh = kSmallMeshParts * 1024;
+constexpr std::size_t kMaxParts = 1024;
 
 /// The number of parts of a mesh of `elements` triangles: elements /
-/// kPartMin, at least 1 and at most kMaxParts (50 for the paper's plate).
+/// kPartMin, from 1 to kSmallMeshParts, or kMaxParts from kLargeMesh
+/// elements on (50 for the paper's plate, 1,024 for the million-element
+/// plate).
 std::size_t part_count_for(std::size_t elements);
 
 /// Builds the element set of an oriented mesh in `parts` parts (0: as

@@ -68,6 +68,11 @@ class ForceTerm {
   /// `every` set when the term reads every node. By default every node: a
   /// term that lists nothing is still computed on the serial state.
   virtual void read_nodes(std::vector<int32_t>& /*nodes*/, bool& every) const { every = true; }
+  /// The nodes on which, under a domain decomposition, the term works
+  /// each step on their owner only (the contact's surface nodes: its
+  /// rebuild check, its forces on f), for the split to weigh them
+  /// (domain_split.hpp, kWorkedNodeElements). By default none.
+  virtual void worked_nodes(std::vector<int32_t>& /*nodes*/) const {}
   /// Under a domain decomposition (Simulation::enable_domain), this rank's
   /// place in it, for a term that divides its own work among the ranks
   /// (the contact's couples, contact/couple_share.hpp); such a term's

@@ -67,7 +67,7 @@ std::vector<int> RankBalance::paying_move(const ElementSet& set, const DomainSpl
   if (!moves() || std::find(cost_.begin(), cost_.end(), 0.0) != cost_.end()) return {};
   std::vector<double> speeds;
   for (const double c : cost_) speeds.push_back(1.0 / c);
-  std::vector<int> owner = part_owners_by_speed(set, speeds);
+  std::vector<int> owner = part_owners_by_speed(split.part_cost, speeds);
   if (owner == split.part_owner) return {};
   const double now = slowest(set, split.part_owner);
   const double saved = now - slowest(set, owner);

@@ -204,7 +204,10 @@ void Simulation::run() {
 
 void Simulation::enable_domain(int rank, int ranks, bool follow_speeds) {
   shared_ = {};
-  for (const auto& term : nodal_) term->read_nodes(shared_.nodes, shared_.every);
+  for (const auto& term : nodal_) {
+    term->read_nodes(shared_.nodes, shared_.every);
+    term->worked_nodes(shared_.worked);
+  }
   for (const StepObserver* o : observers_) o->watched_nodes(shared_.nodes, shared_.every);
   std::sort(shared_.nodes.begin(), shared_.nodes.end());
   shared_.nodes.erase(std::unique(shared_.nodes.begin(), shared_.nodes.end()), shared_.nodes.end());
@@ -227,13 +230,13 @@ void Simulation::apply_split(DomainSplit split) {
   bulk_->set_domain(&domain_);
   leapfrog_.set_domain(&domain_);
   for (const auto& term : nodal_) term->set_domain(domain_);
-  // The entries of the ranks' values: the bulk term's part sums (3 per
-  // part), the forces at the prescribed dofs, the blocks' mass-damping
+  // The entries of the ranks' values: the bulk term's sums (2 per part
+  // and a flag per rank), the forces at the prescribed dofs, the blocks' mass-damping
   // losses (none without), the nodal terms' own, the run's wishes, each
   // rank's element-pass seconds and last move (the balance), rank 0's
   // wish for every node.
   std::vector<int> owner;
-  for (const int p : domain_.part_owner) owner.insert(owner.end(), 3, p);
+  bulk_->rank_sum_owners(domain_, owner);
   for (const int32_t d : prescribed_->dofs())
     owner.push_back(domain_.node_owner[std::size_t(d / 2)]);
   for (std::size_t b = 0; b < leapfrog_.block_damping().size(); ++b)
