@@ -4,6 +4,8 @@
 #   split_stats_model.sh DOMAIN_SPLIT_STATS METIS_SPLIT_STATS MODEL CASE WORK
 # - domain_split_stats's rows, and metis_split_stats's rows of each
 #   partition, each give the model's strong-scaling row for every R;
+# - domain_split_stats has a line per rank of each R, the busiest's
+#   computed elements those of its row;
 # - the "bands" rows count fdem's own partition: their owned/mean is the
 #   real split's;
 # - METIS keeps the elements even (owned/mean within its 0.1% tolerance)
@@ -37,6 +39,20 @@ def rows(name):
     return out
 real, bands, metis = rows("real"), rows("bands"), rows("metis")
 bad = []
+# domain_split_stats's lines per rank, which the model takes the busiest
+# rank's work from: R of them for each R, their largest computed count the
+# table's computed/mean.
+per_rank = {}
+for line in open(f"{work}/real.txt"):
+    f = line.split()
+    if f and f[0] == "rank":
+        per_rank.setdefault(int(f[1]), []).append(int(f[3]))
+for r in (2, 4, 8):
+    got = per_rank.get(r, [])
+    mean = int(real[r][1]) / r
+    if len(got) != r or f"{max(got) / mean:.4f}" != real[r][4]:
+        bad.append(f"R={r}: {len(got)} lines per rank, busiest {max(got, default=0) / mean:.4f} "
+                   f"against computed/mean {real[r][4]}")
 for r in (2, 4, 8):
     if bands[r][3] != real[r][3]:
         bad.append(f"R={r}: the bands' owned/mean {bands[r][3]} is not the split's {real[r][3]}")
