@@ -63,7 +63,9 @@ element-step at one thread on the paper plate (docs/performance.md, Status),
 for every rank size: a rank's smaller share fits its caches better, which
 the model does not credit. Weak scaling keeps the busiest rank's load of
 R = 32 (bands across y: a taller plate of the same width gives each rank
-the same band) and grows only the log2 R terms.
+the same band) and grows only the log2 R terms; its reference is a rank's share of the
+serial work at R = 32, so that it starts from the strong scaling's
+efficiency there.
 """
 import math
 import sys
@@ -146,7 +148,9 @@ def main():
         print(f"{r:5d} {serial / r / (c + x):10.1%} {1e6 * (c + x):9.1f} {1e6 * c:8.1f} {1e6 * x:9.1f}")
     if 32 in rows:
         per_rank = e / 32
-        one = T_E * per_rank + replicated + divided / 32 + own_work(rows[32], owned)
+        # A rank's share of the serial work at R = 32: the weak series
+        # starts from the strong one's efficiency there.
+        one = serial / 32
         print(f"\nweak scaling, {per_rank:,.0f} elements per rank (the loads of R = 32)")
         for r in (32, 64, 128, 256):
             c, x = step(rows[32], r, replicated, per_rank, **extra)
