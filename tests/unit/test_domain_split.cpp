@@ -334,7 +334,7 @@ TEST(DomainSplit, AFewNodesFromAFarRankComeWithTheSharedNodes) {
 // part, and the balance at equal speeds keeps that split.
 TEST(DomainSplit, WorkedNodesWeighTheSplit) {
   const Mesh m = test::structured_rectangle(1.0, 2.0, 40, 80);  // 6,400 triangles
-  const ElementSet set = make_element_set(m, 64);                // 100 each
+  const ElementSet set = make_element_set(m, 64);               // 100 each
   SharedNodes worked;
   for (std::size_t n = 0; n < m.node_count(); ++n)
     if (std::abs(m.y[n] - 1.0) < 0.06) worked.worked.push_back(int32_t(n));  // 5 rows of 41
@@ -354,8 +354,7 @@ TEST(DomainSplit, WorkedNodesWeighTheSplit) {
     for (std::size_t p = 0; p < set.part_count(); ++p)
       if (weighed.part_owner[p] == r) cost += weighed.part_cost[p];
     // The parts' costs are what their owner then owns and works on.
-    EXPECT_EQ(cost, double(load.owned_elements) +
-                        kWorkedNodeElements * double(load.worked_nodes));
+    EXPECT_EQ(cost, double(load.owned_elements) + kWorkedNodeElements * double(load.worked_nodes));
     EXPECT_NEAR(cost, total / kRanks, largest_part);
     if (load.worked_nodes > 0)
       EXPECT_LT(load.owned_elements, by_count.loads[std::size_t(r)].owned_elements);
@@ -425,7 +424,8 @@ TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
   const ElementSet set = plate(false);
   for (int ranks = 2; ranks <= 16; ++ranks) {
     SCOPED_TRACE(ranks);
-    EXPECT_EQ(part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, std::vector<double>(std::size_t(ranks), 2.5)),
+    EXPECT_EQ(part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost,
+                                   std::vector<double>(std::size_t(ranks), 2.5)),
               split_domain(set, 0, ranks, kNodeBlock).part_owner);
   }
   const std::size_t part = (set.size() + set.part_count() - 1) / set.part_count();
@@ -434,7 +434,8 @@ TEST(DomainSplit, PartsFollowTheRanksSpeeds) {
   for (const std::vector<double>& speeds : cases) {
     const int ranks = int(speeds.size());
     SCOPED_TRACE(::testing::PrintToString(speeds));
-    const std::vector<int> owner = part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, speeds);
+    const std::vector<int> owner =
+        part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, speeds);
     ASSERT_EQ(owner.size(), set.part_count());
     EXPECT_TRUE(std::is_sorted(owner.begin(), owner.end()));
     EXPECT_EQ(std::set<int>(owner.begin(), owner.end()).size(), std::size_t(ranks));

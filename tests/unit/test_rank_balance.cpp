@@ -99,7 +99,8 @@ TEST(RankBalance, MovesBackAndForthGrowRare) {
   const ElementSet set = plate();
   const DomainSplit even = split_domain(set, 0, 2, kNodeBlock);
   const DomainSplit moved =
-      split_domain(set, 0, 2, kNodeBlock, {}, part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, {2.0, 1.0}));
+      split_domain(set, 0, 2, kNodeBlock, {},
+                   part_owners_by_speed(split_domain(set, 0, 2, kNodeBlock).part_cost, {2.0, 1.0}));
   RankBalance balance(2, true);
   EXPECT_FALSE(balance.due(kBalanceEvery - 1));
   EXPECT_TRUE(balance.due(kBalanceEvery));

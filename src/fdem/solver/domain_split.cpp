@@ -159,8 +159,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   const std::size_t elements = set.size();
   const std::vector<long> node_part = node_parts(set, node_block);
   d.part_cost = part_costs(set, node_part, shared.worked);
-  d.part_owner = part_owner.empty() ? balanced_part_owners(set, d.part_cost, ranks)
-                                    : std::move(part_owner);
+  d.part_owner =
+      part_owner.empty() ? balanced_part_owners(set, d.part_cost, ranks) : std::move(part_owner);
   std::vector<long> part_of(elements);
   for (long p = 0; p < parts; ++p)
     for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1];
@@ -264,7 +264,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
         send[std::size_t(r)].push_back(int32_t(n));
     }
   }
-  for (const int32_t n : shared.worked) ++d.loads[std::size_t(d.node_owner[std::size_t(n)])].worked_nodes;
+  for (const int32_t n : shared.worked)
+    ++d.loads[std::size_t(d.node_owner[std::size_t(n)])].worked_nodes;
   for (std::size_t r = 0; r < rank_count; ++r)
     for (std::size_t q = 0; q < rank_count; ++q)
       d.loads[r].peers += receives_from[r * rank_count + q] || receives_from[q * rank_count + r];

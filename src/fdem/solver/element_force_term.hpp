@@ -40,9 +40,10 @@ class ElementForces final : public BulkForceTerm {
                             FunctionRef<void()> alongside) override {
     const ElementSet& set = elements();
     const std::size_t parts = 2 * whole_.part_count();
-    pass_ = element_corner_forces<Law>(
-        set, constants_, state.u.data(), state.v.data(), slots_.data(), step.energy_step,
-        *step.team, split_, alongside, part_index_, std::span(rank_sums_).first(domain_ ? parts : 0));
+    pass_ =
+        element_corner_forces<Law>(set, constants_, state.u.data(), state.v.data(), slots_.data(),
+                                   step.energy_step, *step.team, split_, alongside, part_index_,
+                                   std::span(rank_sums_).first(domain_ ? parts : 0));
     if (domain_) rank_sums_[parts + std::size_t(domain_->rank)] = pass_.inverted ? 1.0 : 0.0;
   }
   // The strain energy at t^n and the viscous loss of the step, sigma_v : D at
