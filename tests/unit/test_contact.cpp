@@ -787,8 +787,8 @@ TEST(ContactForces, ARankWithoutSurfaceNodesTakesRankZerosTotals) {
     ranks[r].set_domain(split);
     state.f.assign(state.u.size(), 0.0);
     ranks[r].add_forces(step, state);
-    if (r == 0) EXPECT_EQ(state.f, whole_f);
-    if (r == 1) EXPECT_EQ(state.f, std::vector<double>(state.u.size(), 0.0));
+    // Rank 0 adds one process's f; rank 1, which owns no node, adds none.
+    EXPECT_EQ(state.f, r == 0 ? whole_f : std::vector<double>(state.u.size(), 0.0));
     std::vector<double> mine(ranks[r].values_per_rank());
     ranks[r].put_rank_values(state, mine);
     values.insert(values.end(), mine.begin(), mine.end());

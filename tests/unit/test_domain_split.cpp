@@ -323,7 +323,9 @@ TEST(DomainSplit, AFewNodesFromAFarRankComeWithTheSharedNodes) {
                                        int32_t(m.node_count() - 1)));
       }
     }
-    if (ranks > kDirectRanks) EXPECT_TRUE(far_halo) << "the plate no longer makes the case";
+    if (ranks > kDirectRanks) {
+      EXPECT_TRUE(far_halo) << "the plate no longer makes the case";
+    }
   }
 }
 
@@ -356,8 +358,9 @@ TEST(DomainSplit, WorkedNodesWeighTheSplit) {
     // The parts' costs are what their owner then owns and works on.
     EXPECT_EQ(cost, double(load.owned_elements) + kWorkedNodeElements * double(load.worked_nodes));
     EXPECT_NEAR(cost, total / kRanks, largest_part);
-    if (load.worked_nodes > 0)
+    if (load.worked_nodes > 0) {
       EXPECT_LT(load.owned_elements, by_count.loads[std::size_t(r)].owned_elements);
+    }
   }
   EXPECT_EQ(weighed.loads[1].worked_nodes, 205u);  // the middle band holds them all
   EXPECT_EQ(part_owners_by_speed(weighed.part_cost, std::vector<double>(kRanks, 1.0)),

@@ -144,8 +144,11 @@ TEST(ElementSubset, ARankComputesItsNodesAndPartsAsTheWholeSet) {
       std::vector<int> owner;
       term.rank_sum_owners(split, owner);
       ASSERT_EQ(owner.size(), own.size());
-      for (std::size_t i = 0; i < own.size(); ++i)
-        if (owner[i] != r) ASSERT_EQ(own[i], 0.0) << "entry " << i;  // another rank's
+      for (std::size_t i = 0; i < own.size(); ++i) {
+        if (owner[i] != r) {
+          ASSERT_EQ(own[i], 0.0) << "entry " << i;  // another rank's
+        }
+      }
       std::vector<double> stress;
       term.stresses(state.u.data(), state.v.data(), stress);
       EXPECT_EQ(stress, whole_stress);
