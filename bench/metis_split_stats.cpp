@@ -10,7 +10,8 @@
 // solver/domain_split.hpp). This tool therefore compares two partitions
 // counted alike, element by element, with the same rules as split_domain
 // but without its units (node blocks, ghost runs of whole groups of 8):
-//  - "bands": each element's rank from fdem's own split by count;
+//  - "bands": each element's rank from fdem's own split (by count, or by
+//    the parts' costs where the crack's nodes weigh: split_domain);
 //  - "metis": METIS_PartMeshDual, the dual graph of shared edges (ncommon 2),
 //    objective the total communication volume (METIS_OBJTYPE_VOL), with
 //    contiguous parts and a fixed seed.

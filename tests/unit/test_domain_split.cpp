@@ -365,6 +365,17 @@ TEST(DomainSplit, WorkedNodesWeighTheSplit) {
   EXPECT_EQ(weighed.loads[1].worked_nodes, 205u);  // the middle band holds them all
   EXPECT_EQ(part_owners_by_speed(weighed.part_cost, std::vector<double>(kRanks, 1.0)),
             weighed.part_owner);
+  // A part heavy with worked nodes among light ones leaves no rank without
+  // a part, whatever R up to the part count.
+  SharedNodes thin;
+  for (std::size_t n = 0; n < m.node_count(); ++n)
+    if (std::abs(m.y[n] - 1.0) < 0.03) thin.worked.push_back(int32_t(n));  // 3 rows
+  thin.nodes = thin.worked;
+  for (int ranks = 2; ranks <= int(set.part_count()); ++ranks) {
+    const DomainSplit d = split_domain(set, 0, ranks, kNodeBlock, thin);
+    for (int r = 0; r < ranks; ++r)
+      ASSERT_GT(d.loads[std::size_t(r)].owned_elements, 0u) << ranks << " ranks, rank " << r;
+  }
 }
 
 // The definition holds whatever the element order: a shuffled mesh gives

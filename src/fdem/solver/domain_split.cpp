@@ -11,18 +11,19 @@ namespace fdem {
 
 namespace {
 
-/// Parts to ranks by the cost before each part's middle: R bands of
-/// nearly equal costs, cut on part boundaries.
-std::vector<int> part_owners(const std::vector<double>& part_cost, int ranks) {
+/// Parts to ranks by the element count before each part's middle: R
+/// bands of nearly equal element counts (`elements`, one per part), cut on
+/// part boundaries.
+std::vector<int> part_owners(const std::vector<double>& elements, int ranks) {
   double total = 0;
-  for (const double c : part_cost) total += c;
+  for (const double c : elements) total += c;
   total = std::max(total, 1.0);
-  std::vector<int> owner(part_cost.size());
+  std::vector<int> owner(elements.size());
   double before = 0;
   for (std::size_t p = 0; p < owner.size(); ++p) {
-    const double middle = before + 0.5 * part_cost[p];
+    const double middle = before + 0.5 * elements[p];
     owner[p] = std::min(ranks - 1, int(middle * ranks / total));
-    before += part_cost[p];
+    before += elements[p];
   }
   return owner;
 }
@@ -39,7 +40,9 @@ double busiest_cost(const std::vector<double>& part_cost, const std::vector<int>
 /// busiest rank's cost smaller. A part is the unit of either: weighing the
 /// worked nodes moves whole parts off their owners, which pays where their
 /// work is more than a part's (a horizontal crack in one band) and not
-/// where it is spread thin (an inclined crack across the bands).
+/// where it is spread thin (an inclined crack across the bands). The split
+/// by cost is the balance's at equal speeds, which leaves no rank without
+/// a part while there are as many parts as ranks.
 std::vector<int> balanced_part_owners(const ElementSet& set, const std::vector<double>& part_cost,
                                       int ranks) {
   std::vector<double> elements(set.part_count());
@@ -47,7 +50,8 @@ std::vector<int> balanced_part_owners(const ElementSet& set, const std::vector<d
     elements[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
   std::vector<int> by_count = part_owners(elements, ranks);
   if (elements == part_cost) return by_count;
-  std::vector<int> by_cost = part_owners(part_cost, ranks);
+  std::vector<int> by_cost =
+      part_owners_by_speed(part_cost, std::vector<double>(std::size_t(ranks), 1.0));
   return busiest_cost(part_cost, by_cost, ranks) < busiest_cost(part_cost, by_count, ranks)
              ? by_cost
              : by_count;

@@ -7,8 +7,10 @@
 /// The elements are in space order (order_spatially: by the y of their
 /// centroids), and the element set's parts (element_set.hpp, at most
 /// kMaxParts) are bands of the plate; rank r owns a run of consecutive
-/// parts, balanced by element count: a coordinate bisection of the plate
-/// into R bands across y, on part boundaries. Nodes are owned by blocks of
+/// parts, balanced by element count or by the parts' costs (their
+/// elements and the work of the contact's nodes: kWorkedNodeElements): a
+/// coordinate bisection of the plate into R bands across y, on part
+/// boundaries. Nodes are owned by blocks of
 /// the kick (Leapfrog::kNodeBlock nodes, in space order too): a block
 /// belongs to the rank that owns the part of its first node's
 /// lowest-numbered element, so that each block's kinetic energy and mass
@@ -73,7 +75,11 @@ constexpr std::size_t kSmallHaloNodes = 16;
 /// million-element plate's 1,227 surface nodes, and the sum in couple order
 /// (5.7 us) that the ranks owning surface nodes do (and rank 0), together
 /// 16.5 ns a node against an element's 5.6 ns (docs/performance.md,
-/// "MPI"). Without it the two ranks that own a horizontal crack's nodes
+/// "MPI"). The sum is a rank's whole, however few of the nodes it owns;
+/// spread over the nodes it is right where a crack's nodes fall to few
+/// ranks (a horizontal crack: 2 of 32), and where they fall to many
+/// every one of those ranks sums, so that a rank's share of it matters
+/// little. Without it the two ranks that own a horizontal crack's nodes
 /// carry 13 us a step more than the others at 32 ranks.
 constexpr double kWorkedNodeElements = 3.0;
 
@@ -157,8 +163,8 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
 std::vector<std::size_t> owned_element_counts(const ElementSet& set,
                                               const std::vector<int>& part_owner, int ranks);
 
-/// Parts to ranks in proportion to `speeds` (one per rank, elements a
-/// second, all > 0): R bands of costs (`part_cost`, one per part, as
+/// Parts to ranks in proportion to `speeds` (one per rank, cost a second,
+/// all > 0): R bands of costs (`part_cost`, one per part, as
 /// DomainSplit::part_cost) proportional to the speeds, cut on part
 /// boundaries, each rank at least one part while there are as many parts
 /// as ranks (solver/rank_balance.hpp).

@@ -174,11 +174,12 @@ inline KinematicsOf<T> kinematics(const ElementView& s, long k, const double* __
   return kin;
 }
 
-/// Sums that a pass over elements reports.
+/// Sums that a pass over elements reports. No initialisers: the pass
+/// zeroes the entries of its parts only, out of a stack array of kMaxParts.
 struct PassSums {
-  double power = 0;
-  double energy = 0;  ///< sum of A0 W, on energy steps
-  int inverted = 0;
+  double power;
+  double energy;  ///< sum of A0 W, on energy steps
+  int inverted;
 };
 
 /// The same sums kept per lane through a range, added up once at its end.
@@ -365,6 +366,7 @@ ElementPass assemble(const ElementSet& set, const ElasticConstants& c, const dou
   PassSums on_stack[kMaxParts];
   std::vector<PassSums> on_heap(std::size_t(parts > long(kMaxParts) ? parts : 0));
   PassSums* part_sums = parts > long(kMaxParts) ? on_heap.data() : on_stack;
+  std::fill_n(part_sums, parts, PassSums{0.0, 0.0, 0});
   const std::size_t* part_begin = set.part_begin.data();
   const bool is_split = !part_index.empty();
   const auto run_parts = [&](long first, long last) {

@@ -66,9 +66,11 @@ class RankBalance {
   /// becomes the median of those observed since the last look (a pass
   /// interrupted by the host, or the strain energy of an energy step,
   /// moves no median), and the parts' owners that would give each rank
-  /// elements in proportion to its speed (part_owners_by_speed) come back
-  /// if the move pays: the slowest rank's element pass, predicted from the
-  /// costs, gets shorter by at least kBalanceMinGain, and the time saved
+  /// parts' costs (DomainSplit::part_cost: elements, and the contact's
+  /// nodes weighed) in proportion to its speed (part_owners_by_speed) come
+  /// back if the move pays: the slowest rank's element pass, predicted
+  /// from the costs and its elements alone (what the ranks time), gets
+  /// shorter by at least kBalanceMinGain, and the time saved
   /// over the steps left is more than twice `move_seconds` (what the last
   /// move took on the slowest rank; before any, the first split_domain's time).
   /// But a look right after a move first judges it: unless the slowest
