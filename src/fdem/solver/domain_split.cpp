@@ -36,6 +36,14 @@ double busiest_cost(const std::vector<double>& part_cost, const std::vector<int>
   return *std::max_element(cost.begin(), cost.end());
 }
 
+/// Each part's element count.
+std::vector<double> part_sizes(const ElementSet& set) {
+  std::vector<double> elements(set.part_count());
+  for (std::size_t p = 0; p < elements.size(); ++p)
+    elements[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
+  return elements;
+}
+
 /// The split by element count, or by the parts' costs where that makes the
 /// busiest rank's cost smaller. A part is the unit of either: weighing the
 /// worked nodes moves whole parts off their owners, which pays where their
@@ -45,9 +53,7 @@ double busiest_cost(const std::vector<double>& part_cost, const std::vector<int>
 /// a part while there are as many parts as ranks.
 std::vector<int> balanced_part_owners(const ElementSet& set, const std::vector<double>& part_cost,
                                       int ranks) {
-  std::vector<double> elements(set.part_count());
-  for (std::size_t p = 0; p < elements.size(); ++p)
-    elements[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
+  const std::vector<double> elements = part_sizes(set);
   std::vector<int> by_count = part_owners(elements, ranks);
   if (elements == part_cost) return by_count;
   std::vector<int> by_cost =
@@ -60,14 +66,12 @@ std::vector<int> balanced_part_owners(const ElementSet& set, const std::vector<d
 /// Each node's part: the part of the lowest-numbered element of its
 /// block's first node (-1 for a node of no element), whose owner owns the
 /// node.
-std::vector<long> node_parts(const ElementSet& set, long node_block) {
+std::vector<long> node_parts(const ElementSet& set, const std::vector<long>& part_of,
+                             long node_block) {
   std::vector<long> first(set.nodes, -1);
-  long p = 0;
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    while (set.part_begin[std::size_t(p) + 1] <= k) ++p;
+  for (std::size_t k = 0; k < set.size(); ++k)
     for (const uint32_t d : {set.d0[k], set.d1[k], set.d2[k]})
-      if (long& o = first[d / 2]; o < 0) o = p;
-  }
+      if (long& o = first[d / 2]; o < 0) o = part_of[k];
   std::vector<long> part(set.nodes);
   for (std::size_t n = 0; n < set.nodes; ++n) part[n] = first[n - n % std::size_t(node_block)];
   return part;
@@ -77,9 +81,7 @@ std::vector<long> node_parts(const ElementSet& set, long node_block) {
 /// owner will own.
 std::vector<double> part_costs(const ElementSet& set, const std::vector<long>& node_part,
                                const std::vector<int32_t>& worked) {
-  std::vector<double> cost(set.part_count());
-  for (std::size_t p = 0; p < cost.size(); ++p)
-    cost[p] = double(set.part_begin[p + 1] - set.part_begin[p]);
+  std::vector<double> cost = part_sizes(set);
   for (const int32_t n : worked)
     cost[std::size_t(std::max(node_part[std::size_t(n)], 0L))] += kWorkedNodeElements;
   return cost;
@@ -161,15 +163,15 @@ DomainSplit split_domain(const ElementSet& set, int rank, int ranks, long node_b
   d.node_block = node_block;
   const long parts = long(set.part_count());
   const std::size_t elements = set.size();
-  const std::vector<long> node_part = node_parts(set, node_block);
-  d.part_cost = part_costs(set, node_part, shared.worked);
-  d.part_owner =
-      part_owner.empty() ? balanced_part_owners(set, d.part_cost, ranks) : std::move(part_owner);
   std::vector<long> part_of(elements);
   for (long p = 0; p < parts; ++p)
     for (std::size_t k = set.part_begin[std::size_t(p)]; k < set.part_begin[std::size_t(p) + 1];
          ++k)
       part_of[k] = p;
+  const std::vector<long> node_part = node_parts(set, part_of, node_block);
+  d.part_cost = part_costs(set, node_part, shared.worked);
+  d.part_owner =
+      part_owner.empty() ? balanced_part_owners(set, d.part_cost, ranks) : std::move(part_owner);
   const std::vector<std::size_t> owned_elements = owned_element_counts(set, d.part_owner, ranks);
   d.node_owner.resize(set.nodes);
   for (std::size_t n = 0; n < set.nodes; ++n)
